@@ -1,0 +1,31 @@
+// PoiseuilleModel: the physics poiseuilleSPH is compiled with (seed paper §2.1, §4.1, §5.1):
+// as CouetteModel plus a uniform body force (the pressure-gradient surrogate driving the flow);
+// both ghost-particle walls at rest.
+#pragma once
+
+#include "sph/boundary/GhostWalls.hpp"
+#include "sph/eos/Tait.hpp"
+#include "sph/integrators/PredictorCorrector.hpp"
+#include "sph/kernels/CubicSpline.hpp"
+#include "sph/terms/ArtificialViscosity.hpp"
+#include "sph/terms/BodyForce.hpp"
+#include "sph/terms/ContinuityEquation.hpp"
+#include "sph/terms/DensityDiffusion.hpp"
+#include "sph/terms/MorrisViscosity.hpp"
+#include "sph/terms/PressureGradient.hpp"
+#include "sph/terms/TermList.hpp"
+
+struct PoiseuilleModel
+{
+    static constexpr int dim = 2;
+    using Kernel = sph::kernels::CubicSpline<dim>;
+    using Eos = sph::eos::Tait;
+    using Terms = sph::terms::TermList<sph::terms::ContinuityEquation,
+                                       sph::terms::DensityDiffusion,
+                                       sph::terms::PressureGradient,
+                                       sph::terms::MorrisViscosity,
+                                       sph::terms::ArtificialViscosity,
+                                       sph::terms::BodyForce<dim>>;
+    using Boundary = sph::boundary::GhostWalls<dim>;
+    using Integrator = sph::integrators::PredictorCorrector<dim>;
+};

@@ -1,0 +1,246 @@
+// channelCompare: measures a channel-flow run against the analytic start-up solution, as a
+// reviewer would: from the output files. It reads the case's own dictionaries (so an edited
+// case is compared with its own analytic solution), the .pvd collection and every .vtp it lists
+// (or, with -reference, a 't,y,u' CSV such as the OpenFOAM reference runs), and writes
+//   <case>/postProcessing/channelErrors.csv   time, regime, maxError, rmsError, tolerance, pass
+//   <case>/postProcessing/channelProfiles.csv time, y, u (layer mean), uExact
+// Errors are max and RMS over all fluid particles of |u - u_exact(y_i, t)| relative to the
+// reference speed (plate speed for Couette, steady centre-line speed for Poiseuille).
+// A time is 'steady' once the slowest analytic mode is below 1e-3 of the reference speed;
+// steady times are gated by -steadyTolerance, earlier ones by -transientTolerance.
+// Exit status: 0 all gates pass, 1 a gate fails, 2 bad input.
+#include "sph/analytic/ChannelFlow.hpp"
+#include "sph/core/FatalError.hpp"
+#include "sph/io/CaseFiles.hpp"
+#include "sph/io/CsvWriter.hpp"
+
+#include <vtkDataArray.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkPolyData.h>
+#include <vtkXMLPolyDataReader.h>
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <regex>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace fs = std::filesystem;
+using namespace sph;
+
+namespace
+{
+
+struct Sample
+{
+    double y, u;
+};
+
+struct Flow
+{
+    bool couette = true;
+    double width = 0, nu = 0, dx = 0, drive = 0;  // drive: plate speed or body force
+
+    double exact(double y, double t) const
+    {
+        return couette ? analytic::couetteVelocity(y, t, width, drive, nu)
+                       : analytic::poiseuilleVelocity(y, t, width, drive, nu);
+    }
+    double referenceSpeed() const
+    {
+        return couette ? drive : analytic::poiseuilleCentreSpeed(width, drive, nu);
+    }
+    // Time after which the slowest mode is below 1e-3 of the reference speed.
+    double steadyTime() const
+    {
+        const double amplitude = couette ? 2.0 / M_PI : 32.0 / (M_PI * M_PI * M_PI);
+        return std::log(amplitude / 1e-3) / (M_PI * M_PI) * width * width / nu;
+    }
+};
+
+Flow readFlow(io::CaseFiles& files)
+{
+    Flow f;
+    const auto& control = files.dict("system/controlDict");
+    const std::string app = control.get<std::string>("application");
+    if (app != "couetteSPH" && app != "poiseuilleSPH")
+        control.fatal("application", "channelCompare handles couetteSPH and poiseuilleSPH cases");
+    f.couette = app == "couetteSPH";
+    const auto& ch = files.dict("constant/channelProperties");
+    f.width = ch.getPositive("width");
+    f.dx = ch.getPositive("dx");
+    f.drive = f.couette ? ch.get<Vec<2>>("wallVelocity")[0] : ch.get<Vec<2>>("bodyForce")[0];
+    f.nu = files.dict("constant/transportProperties").getPositive("nu");
+    return f;
+}
+
+// (time, file) pairs of a .pvd collection.
+std::vector<std::pair<double, fs::path>> readPvd(const fs::path& pvd)
+{
+    std::ifstream in(pvd);
+    if (!in) throw FatalError(pvd.string(), 0, "", "cannot read the .pvd collection (did the run write any output?)");
+    std::stringstream text;
+    text << in.rdbuf();
+    const std::string s = text.str();
+    const std::regex entry("<DataSet[^>]*timestep=\"([^\"]+)\"[^>]*file=\"([^\"]+)\"");
+    std::vector<std::pair<double, fs::path>> out;
+    for (auto it = std::sregex_iterator(s.begin(), s.end(), entry); it != std::sregex_iterator(); ++it)
+        out.emplace_back(std::stod((*it)[1]), pvd.parent_path() / (*it)[2].str());
+    if (out.empty()) throw FatalError(pvd.string(), 0, "", "no DataSet entries in the collection");
+    return out;
+}
+
+std::vector<Sample> readVtp(const fs::path& file)
+{
+    if (!fs::exists(file)) throw FatalError(file.string(), 0, "", "file listed in the .pvd is missing");
+    vtkNew<vtkXMLPolyDataReader> reader;
+    reader->SetFileName(file.string().c_str());
+    reader->Update();
+    vtkPolyData* poly = reader->GetOutput();
+    vtkDataArray* U = poly ? poly->GetPointData()->GetArray("U") : nullptr;
+    vtkDataArray* type = poly ? poly->GetPointData()->GetArray("type") : nullptr;
+    if (!poly || !U || !type || poly->GetNumberOfPoints() == 0)
+        throw FatalError(file.string(), 0, "", "not a readable sphSuite .vtp (no points, U or type)");
+    std::vector<Sample> out;
+    for (vtkIdType i = 0; i < poly->GetNumberOfPoints(); ++i)
+    {
+        if (type->GetComponent(i, 0) != 0) continue;  // fluid only
+        double x[3];
+        poly->GetPoint(i, x);
+        out.push_back({x[1], U->GetComponent(i, 0)});
+    }
+    return out;
+}
+
+std::map<double, std::vector<Sample>> readReferenceCsv(const fs::path& file)
+{
+    std::ifstream in(file);
+    if (!in) throw FatalError(file.string(), 0, "", "cannot read the reference CSV");
+    std::string line;
+    std::getline(in, line);
+    if (line.rfind("t,y,u", 0) != 0)
+        throw FatalError(file.string(), 1, "", "expected the header 't,y,u', found '" + line + "'");
+    std::map<double, std::vector<Sample>> out;
+    int n = 1;
+    while (std::getline(in, line))
+    {
+        ++n;
+        if (line.empty()) continue;
+        double t, y, u;
+        if (std::sscanf(line.c_str(), "%lf,%lf,%lf", &t, &y, &u) != 3)
+            throw FatalError(file.string(), n, "", "expected three numbers 't,y,u', found '" + line + "'");
+        out[t].push_back({y, u});
+    }
+    return out;
+}
+
+double argValue(int& k, int argc, char** argv)
+{
+    if (k + 1 >= argc) throw FatalError(std::string("option ") + argv[k] + " needs a value");
+    try
+    {
+        return std::stod(argv[++k]);
+    }
+    catch (const std::exception&)
+    {
+        throw FatalError(std::string("option ") + argv[k - 1] + ": '" + argv[k] + "' is not a number");
+    }
+}
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+    try
+    {
+        fs::path caseDir = ".";
+        fs::path reference;
+        std::string label;
+        double steadyTol = 0.01, transientTol = 0.02;
+        for (int k = 1; k < argc; ++k)
+        {
+            const std::string a = argv[k];
+            if (a == "-case" && k + 1 < argc) caseDir = argv[++k];
+            else if (a == "-reference" && k + 1 < argc) reference = argv[++k];
+            else if (a == "-label" && k + 1 < argc) label = argv[++k];
+            else if (a == "-steadyTolerance") steadyTol = argValue(k, argc, argv);
+            else if (a == "-transientTolerance") transientTol = argValue(k, argc, argv);
+            else if (a == "-help" || a == "--help")
+            {
+                std::cout << "Usage: channelCompare [-case DIR] [-reference t_y_u.csv] [-label NAME]\n"
+                             "                      [-steadyTolerance 0.01] [-transientTolerance 0.02]\n"
+                             "Compares the velocity profiles of a couetteSPH/poiseuilleSPH case (its .pvd\n"
+                             "output, or a reference CSV) with the analytic start-up solution.\n";
+                return 0;
+            }
+            else throw FatalError("unknown or incomplete option '" + a + "' (see -help)");
+        }
+
+        io::CaseFiles files(caseDir);
+        const Flow flow = readFlow(files);
+        std::map<double, std::vector<Sample>> samples;
+        if (reference.empty())
+            for (const auto& [t, file] : readPvd(caseDir / (files.name() + ".pvd")))
+                samples[t] = readVtp(file);
+        else
+            samples = readReferenceCsv(reference);
+        const std::string tag = label.empty() ? (reference.empty() ? "" : "_" + reference.stem().string()) : "_" + label;
+
+        const double uRef = flow.referenceSpeed();
+        const double tSteady = flow.steadyTime();
+        io::CsvWriter errors(caseDir / "postProcessing" / ("channelErrors" + tag + ".csv"),
+                             {"time", "steady", "maxError", "rmsError", "tolerance", "pass"});
+        io::CsvWriter profiles(caseDir / "postProcessing" / ("channelProfiles" + tag + ".csv"),
+                               {"time", "y", "u", "uExact"});
+        std::printf("%s flow, reference speed %g m/s, steady from t = %.3g s\n",
+                    flow.couette ? "Couette" : "Poiseuille", uRef, tSteady);
+        std::printf("%10s %8s %12s %12s %10s %s\n", "time", "regime", "maxError", "rmsError",
+                    "tolerance", "result");
+        bool allPass = true;
+        int gated = 0;
+        for (const auto& [t, list] : samples)
+        {
+            if (t <= 0) continue;
+            double maxErr = 0, sum2 = 0;
+            std::map<long, std::pair<double, int>> layers;  // layer mean for the plot
+            for (const auto& s : list)
+            {
+                const double e = std::abs(s.u - flow.exact(s.y, t)) / uRef;
+                maxErr = std::max(maxErr, e);
+                sum2 += e * e;
+                auto& l = layers[std::lround(s.y / (0.5 * flow.dx))];
+                l.first += s.u;
+                ++l.second;
+            }
+            const double rms = std::sqrt(sum2 / list.size());
+            const bool steady = t >= tSteady;
+            const double tol = steady ? steadyTol : transientTol;
+            const bool pass = maxErr <= tol && std::isfinite(maxErr);
+            allPass &= pass;
+            ++gated;
+            errors.row({t, double(steady), maxErr, rms, tol, double(pass)});
+            for (const auto& [key, l] : layers)
+            {
+                const double y = key * 0.5 * flow.dx;
+                profiles.row({t, y, l.first / l.second, flow.exact(y, t)});
+            }
+            std::printf("%10.4g %8s %12.4e %12.4e %10.3g %s\n", t, steady ? "steady" : "start-up",
+                        maxErr, rms, tol, pass ? "pass" : "FAIL");
+        }
+        if (gated == 0) throw FatalError("no output time after t = 0 to compare");
+        std::printf("%s: %s\n", allPass ? "PASSED" : "FAILED",
+                    allPass ? "every sampled time within tolerance"
+                            : "some sampled time is outside the tolerance");
+        return allPass ? 0 : 1;
+    }
+    catch (const FatalError& e)
+    {
+        std::cerr << e.what() << "\n";
+        return 2;
+    }
+}

@@ -1,0 +1,6 @@
+# The one core library every application links.
+file(GLOB_RECURSE SPH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/sph/*.cpp)
+add_library(sph ${SPH_SOURCES})
+target_include_directories(sph PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(sph PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX ${VTK_LIBRARIES})
+target_compile_features(sph PUBLIC cxx_std_17)

@@ -1,0 +1,95 @@
+// GhostWalls: planar rigid walls represented by ghost (mirror) particles, seed paper §4.1
+// (Libersky et al. 1993, ref. [1]). Before every force evaluation each fluid particle within
+// the kernel support of a wall is reflected across it; the ghost carries the particle's mass,
+// density and pressure and the velocity 2 v_wall - v, so the wall is impermeable (normal
+// component reversed) and no-slip against its own velocity (tangential component mirrored
+// about v_wall: the moving Couette plate works the same way as a fixed wall).
+// Near a corner of two walls the double reflection is added too, so corners are closed.
+// Ghosts are never integrated; periodic directions need no extra copies because pair
+// separations use the minimum image.
+//
+// Usage: the case's geometry dictionary places the walls; system/sphSchemes says
+//   wallModel ghostParticles;
+#pragma once
+
+#include "sph/core/Types.hpp"
+#include "sph/particles/ParticleSet.hpp"
+
+#include <vector>
+
+namespace sph::boundary
+{
+
+template <int Dim>
+struct PlaneWall
+{
+    int axis;            // the wall is the plane x[axis] = position
+    Real position;
+    int fluidSide;       // +1: fluid where x[axis] > position; -1: where it is smaller
+    Vec<Dim> velocity;   // rigid wall velocity (tangential for a sliding plate)
+};
+
+template <int Dim>
+class GhostWalls
+{
+public:
+    static constexpr const char* name = "ghostParticles";
+
+    GhostWalls() = default;
+    explicit GhostWalls(std::vector<PlaneWall<Dim>> walls) : walls_(std::move(walls)) {}
+
+    const std::vector<PlaneWall<Dim>>& walls() const { return walls_; }
+    std::vector<PlaneWall<Dim>>& walls() { return walls_; }
+
+    // Rebuild all ghosts from the current fluid state; 'reach' is the kernel support.
+    void update(ParticleSet<Dim>& ps, Real reach) const
+    {
+        ps.clearGhosts();
+        const std::size_t n = ps.realCount();
+        int near[8];
+        for (std::size_t i = 0; i < n; ++i)
+        {
+            if (ps.type[i] != static_cast<int>(ParticleType::Fluid)) continue;
+            int count = 0;
+            for (int w = 0; w < static_cast<int>(walls_.size()) && count < 8; ++w)
+            {
+                const auto& wall = walls_[w];
+                const Real d = wall.fluidSide * (ps.x[i][wall.axis] - wall.position);
+                if (d < reach) near[count++] = w;
+            }
+            if (count == 0) continue;
+            // Every non-empty subset of nearby walls on distinct axes gives one image: single
+            // reflections for plane walls, the double one for a corner.
+            for (int subset = 1; subset < (1 << count); ++subset)
+            {
+                Vec<Dim> pos = ps.x[i];
+                Vec<Dim> vel = ps.v[i];
+                int axesUsed = 0;
+                bool valid = true;
+                for (int k = 0; k < count && valid; ++k)
+                {
+                    if (!(subset & (1 << k))) continue;
+                    const auto& wall = walls_[near[k]];
+                    if (axesUsed & (1 << wall.axis)) valid = false;
+                    axesUsed |= 1 << wall.axis;
+                    pos[wall.axis] = 2.0 * wall.position - pos[wall.axis];
+                    vel = 2.0 * wall.velocity - vel;
+                }
+                if (valid) ps.addGhost(pos, vel, i);
+            }
+        }
+    }
+
+    // True if x lies behind (outside) any wall.
+    bool crossed(const Vec<Dim>& x) const
+    {
+        for (const auto& wall : walls_)
+            if (wall.fluidSide * (x[wall.axis] - wall.position) < 0) return true;
+        return false;
+    }
+
+private:
+    std::vector<PlaneWall<Dim>> walls_;
+};
+
+} // namespace sph::boundary

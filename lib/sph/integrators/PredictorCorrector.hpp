@@ -1,0 +1,74 @@
+// PredictorCorrector: the explicit predictor-corrector scheme of the seed paper §4
+// (Monaghan 1989), second order in time:
+//   predictor   phi* = phi^n + dt/2 F(phi^n)
+//   corrector   phi^{n+1/2} = phi^n + dt/2 F(phi*)
+//   update      phi^{n+1} = 2 phi^{n+1/2} - phi^n  (= phi^n + dt F(phi*))
+// for phi = (x, v, rho) of every integrated particle. The scene refreshes ghosts, pressure
+// and neighbours before each of the two force evaluations.
+//
+// The Scene must provide: particles() (a ParticleSet), rates() (per-particle dvdt, drhodt),
+// positionRate(i) (dx/dt, v or the XSPH-corrected velocity), computeRates(time),
+// isIntegrated(i), wrap(x).
+//
+// Usage (system/sphSchemes):  timeIntegration predictorCorrector;
+#pragma once
+
+#include "sph/core/Types.hpp"
+
+#include <vector>
+
+namespace sph::integrators
+{
+
+template <int Dim>
+class PredictorCorrector
+{
+public:
+    static constexpr const char* name = "predictorCorrector";
+    static constexpr int forceEvaluationsPerStep = 2;
+
+    template <class Scene>
+    void step(Scene& scene, Real time, Real dt)
+    {
+        auto& ps = scene.particles();
+        const std::size_t n = ps.realCount();
+        x0_.assign(ps.x.begin(), ps.x.begin() + n);
+        v0_.assign(ps.v.begin(), ps.v.begin() + n);
+        rho0_.assign(ps.rho.begin(), ps.rho.begin() + n);
+
+        scene.computeRates(time);
+        advance(scene, 0.5 * dt);
+        scene.computeRates(time + 0.5 * dt);
+        advance(scene, dt);
+    }
+
+private:
+    // phi = phi^n + tau F(current state), for every integrated particle.
+    template <class Scene>
+    void advance(Scene& scene, Real tau)
+    {
+        auto& ps = scene.particles();
+        const auto& rates = scene.rates();
+        const std::size_t n = ps.realCount();
+        // dx/dt is read for all particles before any velocity changes (XSPH reads neighbours).
+        positionRate_.resize(n);
+#pragma omp parallel for schedule(static)
+        for (std::size_t i = 0; i < n; ++i) positionRate_[i] = scene.positionRate(i);
+#pragma omp parallel for schedule(static)
+        for (std::size_t i = 0; i < n; ++i)
+        {
+            if (scene.movesParticle(i))
+            {
+                ps.x[i] = x0_[i] + tau * positionRate_[i];
+                scene.wrap(ps.x[i]);
+                ps.v[i] = v0_[i] + tau * rates[i].dvdt;
+            }
+            if (scene.evolvesDensity(i)) ps.rho[i] = rho0_[i] + tau * rates[i].drhodt;
+        }
+    }
+
+    std::vector<Vec<Dim>> x0_, v0_, positionRate_;
+    std::vector<Real> rho0_;
+};
+
+} // namespace sph::integrators

@@ -1,0 +1,44 @@
+#include "sph/io/ArgList.hpp"
+
+#include "sph/core/FatalError.hpp"
+
+namespace sph::io
+{
+
+ArgList::ArgList(int argc, char** argv, std::string application, std::string description)
+    : application_(std::move(application)), description_(std::move(description))
+{
+    for (int k = 1; k < argc; ++k)
+    {
+        const std::string arg = argv[k];
+        if (arg == "-help" || arg == "--help" || arg == "-h")
+        {
+            help_ = true;
+        }
+        else if (arg == "-case")
+        {
+            if (k + 1 >= argc) throw FatalError("option -case needs a folder: -case DIR");
+            caseDir_ = argv[++k];
+        }
+        else
+        {
+            throw FatalError("unknown option '" + arg + "'\n\n" + usage());
+        }
+    }
+    if (!help_)
+    {
+        std::error_code ec;
+        if (!std::filesystem::is_directory(caseDir_, ec))
+            throw FatalError("case folder '" + caseDir_.string() + "' does not exist");
+    }
+}
+
+std::string ArgList::usage() const
+{
+    return "Usage: " + application_ + " [OPTIONS]\n\n" + description_ +
+           "\n\nOptions:\n"
+           "  -case DIR   run the case in folder DIR (default: the current folder)\n"
+           "  -help       print this usage and exit\n";
+}
+
+} // namespace sph::io

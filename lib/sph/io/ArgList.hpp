@@ -1,0 +1,31 @@
+// ArgList: the command line of an application, as OpenFOAM's: '-case DIR' (default: the
+// current folder) and '-help'. Unknown options are an error, not ignored.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace sph::io
+{
+
+class ArgList
+{
+public:
+    // 'description' is printed by -help under the usage line.
+    ArgList(int argc, char** argv, std::string application, std::string description);
+
+    const std::filesystem::path& caseDir() const { return caseDir_; }
+    const std::string& application() const { return application_; }
+    // True when -help was given: the caller prints usage() and exits 0.
+    bool helpRequested() const { return help_; }
+    std::string usage() const;
+
+private:
+    std::string application_;
+    std::string description_;
+    std::filesystem::path caseDir_ = ".";
+    bool help_ = false;
+};
+
+} // namespace sph::io

@@ -1,0 +1,171 @@
+#include "sph/io/VtpWriter.hpp"
+
+#include "sph/core/FatalError.hpp"
+
+#include <vtkCellArray.h>
+#include <vtkDoubleArray.h>
+#include <vtkIntArray.h>
+#include <vtkLongLongArray.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkXMLPolyDataWriter.h>
+
+#include <cstdio>
+#include <fstream>
+#include <iomanip>
+#include <sstream>
+#include <unistd.h>
+
+namespace sph::io
+{
+
+namespace fs = std::filesystem;
+
+namespace
+{
+// A temporary name next to 'path' (same folder, so rename() is atomic).
+fs::path temporaryFor(const fs::path& path)
+{
+    return path.parent_path() / ("." + path.filename().string() + ".tmp" +
+                                 std::to_string(static_cast<long>(::getpid())));
+}
+
+void renameInto(const fs::path& tmp, const fs::path& path)
+{
+    std::error_code ec;
+    fs::rename(tmp, path, ec);
+    if (ec)
+        throw FatalError("cannot move " + tmp.string() + " to " + path.string() + ": " +
+                         ec.message());
+}
+} // namespace
+
+VtpWriter::VtpWriter(fs::path caseDir, std::string caseName)
+    : caseDir_(std::move(caseDir)), caseName_(std::move(caseName))
+{
+    std::error_code ec;
+    fs::create_directories(caseDir_ / "VTK", ec);
+    if (ec)
+        throw FatalError("cannot create output folder " + (caseDir_ / "VTK").string() + ": " +
+                         ec.message());
+}
+
+void VtpWriter::writeFileAtomically(const fs::path& path, const std::string& text)
+{
+    const fs::path tmp = temporaryFor(path);
+    {
+        std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+        if (!out) throw FatalError("cannot write " + tmp.string());
+        out << text;
+        out.flush();
+        if (!out) throw FatalError("writing " + tmp.string() + " failed (disk full?)");
+    }
+    renameInto(tmp, path);
+}
+
+template <int Dim>
+void VtpWriter::write(const ParticleSet<Dim>& ps, double time,
+                      const std::vector<PointArray>& extra)
+{
+    const vtkIdType n = static_cast<vtkIdType>(ps.realCount());
+
+    vtkNew<vtkPoints> points;
+    points->SetDataTypeToDouble();
+    points->SetNumberOfPoints(n);
+    vtkNew<vtkDoubleArray> U;
+    U->SetName("U");
+    U->SetNumberOfComponents(3);
+    U->SetNumberOfTuples(n);
+    vtkNew<vtkDoubleArray> p, rho, m;
+    p->SetName("p");
+    rho->SetName("rho");
+    m->SetName("m");
+    for (auto* a : {p.Get(), rho.Get(), m.Get()}) a->SetNumberOfTuples(n);
+    vtkNew<vtkIntArray> type;
+    type->SetName("type");
+    type->SetNumberOfTuples(n);
+    vtkNew<vtkLongLongArray> id;
+    id->SetName("id");
+    id->SetNumberOfTuples(n);
+    vtkNew<vtkCellArray> verts;
+
+    for (vtkIdType i = 0; i < n; ++i)
+    {
+        double xyz[3] = {0, 0, 0}, uvw[3] = {0, 0, 0};
+        for (int a = 0; a < Dim; ++a)
+        {
+            xyz[a] = ps.x[i][a];
+            uvw[a] = ps.v[i][a];
+        }
+        points->SetPoint(i, xyz);
+        U->SetTuple(i, uvw);
+        p->SetValue(i, ps.p[i]);
+        rho->SetValue(i, ps.rho[i]);
+        m->SetValue(i, ps.m[i]);
+        type->SetValue(i, ps.type[i]);
+        id->SetValue(i, ps.id[i]);
+        verts->InsertNextCell(1, &i);
+    }
+
+    vtkNew<vtkPolyData> poly;
+    poly->SetPoints(points);
+    poly->SetVerts(verts);
+    auto* pd = poly->GetPointData();
+    pd->AddArray(U);
+    pd->SetActiveVectors("U");
+    pd->AddArray(p);
+    pd->AddArray(rho);
+    pd->AddArray(m);
+    pd->AddArray(type);
+    pd->AddArray(id);
+    for (const auto& e : extra)
+    {
+        if (e.values.size() != static_cast<std::size_t>(n * e.components))
+            throw FatalError("VtpWriter: array '" + e.name + "' has the wrong size");
+        vtkNew<vtkDoubleArray> a;
+        a->SetName(e.name.c_str());
+        a->SetNumberOfComponents(e.components);
+        a->SetNumberOfTuples(n);
+        for (vtkIdType i = 0; i < n; ++i)
+            for (int c = 0; c < e.components; ++c)
+                a->SetComponent(i, c, e.values[i * e.components + c]);
+        pd->AddArray(a);
+    }
+
+    std::ostringstream name;
+    name << caseName_ << "_" << std::setw(6) << std::setfill('0') << written_.size() << ".vtp";
+    const fs::path path = caseDir_ / "VTK" / name.str();
+    const fs::path tmp = temporaryFor(path);
+
+    vtkNew<vtkXMLPolyDataWriter> writer;
+    writer->SetFileName(tmp.string().c_str());
+    writer->SetInputData(poly);
+    writer->SetDataModeToAppended();
+    writer->EncodeAppendedDataOff();
+    if (writer->Write() != 1) throw FatalError("cannot write " + tmp.string());
+    renameInto(tmp, path);
+
+    written_.emplace_back(time, "VTK/" + name.str());
+    writePvd();
+}
+
+void VtpWriter::writePvd() const
+{
+    std::ostringstream s;
+    s << "<?xml version=\"1.0\"?>\n"
+      << "<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
+      << "  <Collection>\n";
+    s << std::setprecision(12);
+    for (const auto& [t, file] : written_)
+        s << "    <DataSet timestep=\"" << t << "\" group=\"\" part=\"0\" file=\"" << file
+          << "\"/>\n";
+    s << "  </Collection>\n</VTKFile>\n";
+    writeFileAtomically(caseDir_ / (caseName_ + ".pvd"), s.str());
+}
+
+template void VtpWriter::write<2>(const ParticleSet<2>&, double, const std::vector<PointArray>&);
+template void VtpWriter::write<3>(const ParticleSet<3>&, double, const std::vector<PointArray>&);
+
+} // namespace sph::io

@@ -1,0 +1,52 @@
+// VtpWriter: ParaView output. One VTK PolyData file (.vtp, XML, written through VTK) per write
+// time under <case>/VTK/, and a collection <case>/<caseName>.pvd listing them with their times,
+// so ParaView opens the whole run with one click. Point arrays: U (3 components, z = 0 in 2D),
+// p, rho, m, type (0 fluid, 1 wall/boundary), id, plus any extra scalar arrays a scene adds.
+// Ghost particles are not written.
+//
+// Every file is written to a temporary name and renamed into place, so an interrupted run
+// never leaves a half-written .vtp or .pvd; the .pvd lists only files that are complete.
+#pragma once
+
+#include "sph/core/Types.hpp"
+#include "sph/particles/ParticleSet.hpp"
+
+#include <filesystem>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace sph::io
+{
+
+// An extra per-particle array to write: name and one value per real particle.
+struct PointArray
+{
+    std::string name;
+    int components;             // 1 (scalar) or more (e.g. 4 for a 2x2 tensor)
+    std::vector<double> values; // realCount * components values
+};
+
+class VtpWriter
+{
+public:
+    VtpWriter(std::filesystem::path caseDir, std::string caseName);
+
+    template <int Dim>
+    void write(const ParticleSet<Dim>& ps, double time, const std::vector<PointArray>& extra = {});
+
+    // Files written so far: (time, path relative to the case folder).
+    const std::vector<std::pair<double, std::string>>& written() const { return written_; }
+
+    // Write 'text' to 'path' atomically (temporary file in the same folder, then rename).
+    static void writeFileAtomically(const std::filesystem::path& path, const std::string& text);
+
+private:
+    void writePvd() const;
+
+    std::filesystem::path caseDir_;
+    std::string caseName_;
+    std::vector<std::pair<double, std::string>> written_;
+};
+
+} // namespace sph::io

@@ -1,0 +1,109 @@
+// ParticleSet: structure-of-arrays storage of all particles of a scene, one contiguous array
+// per field (no particle class), so hot loops stream through memory.
+//
+// Layout: real particles [0, realCount()) -- fluid, then fixed wall/boundary particles --
+// followed by ghost particles [realCount(), size()), which boundary conditions regenerate
+// before every force evaluation and which are never integrated.
+//
+// Optional fields (XSPH velocity, deviatoric stress, ...) live in the terms/scenes that need
+// them, so a scene that does not list such a term never allocates them.
+#pragma once
+
+#include "sph/core/Types.hpp"
+
+#include <cstdint>
+#include <vector>
+
+namespace sph
+{
+
+enum class ParticleType : int
+{
+    Fluid = 0,
+    Wall = 1,   // fixed boundary particle (interface or wall layer)
+    Ghost = 2   // mirror image of a fluid particle across a wall
+};
+
+template <int Dim>
+class ParticleSet
+{
+public:
+    std::vector<Vec<Dim>> x;     // position
+    std::vector<Vec<Dim>> v;     // velocity
+    std::vector<Real> rho;       // density
+    std::vector<Real> p;         // pressure
+    std::vector<Real> m;         // mass
+    std::vector<int> type;       // ParticleType
+    std::vector<std::int64_t> id;  // stable identity, survives reordering; ghosts: -1 - source
+
+    std::size_t size() const { return x.size(); }
+    std::size_t realCount() const { return realCount_; }
+    std::size_t ghostCount() const { return size() - realCount_; }
+
+    // Append a real particle (only before any ghost exists).
+    void addReal(const Vec<Dim>& pos, const Vec<Dim>& vel, Real density, Real mass,
+                 ParticleType t)
+    {
+        push(pos, vel, density, 0.0, mass, t, static_cast<std::int64_t>(realCount_));
+        ++realCount_;
+    }
+
+    // Append a ghost; 'source' is the index of the real particle it mirrors.
+    void addGhost(const Vec<Dim>& pos, const Vec<Dim>& vel, std::size_t source)
+    {
+        push(pos, vel, rho[source], p[source], m[source], ParticleType::Ghost,
+             -1 - static_cast<std::int64_t>(source));
+    }
+
+    void clearGhosts() { resizeAll(realCount_); }
+
+    // Reorder the real particles so that new index k holds old index order[k]
+    // (order is a permutation of [0, realCount())). Ghosts must have been cleared.
+    void permuteReal(const std::vector<std::size_t>& order)
+    {
+        permuteField(x, order);
+        permuteField(v, order);
+        permuteField(rho, order);
+        permuteField(p, order);
+        permuteField(m, order);
+        permuteField(type, order);
+        permuteField(id, order);
+    }
+
+    template <class T>
+    static void permuteField(std::vector<T>& field, const std::vector<std::size_t>& order)
+    {
+        std::vector<T> sorted(field.size());
+        for (std::size_t k = 0; k < order.size(); ++k) sorted[k] = field[order[k]];
+        for (std::size_t k = order.size(); k < field.size(); ++k) sorted[k] = field[k];
+        field.swap(sorted);
+    }
+
+private:
+    void push(const Vec<Dim>& pos, const Vec<Dim>& vel, Real density, Real pressure, Real mass,
+              ParticleType t, std::int64_t identity)
+    {
+        x.push_back(pos);
+        v.push_back(vel);
+        rho.push_back(density);
+        p.push_back(pressure);
+        m.push_back(mass);
+        type.push_back(static_cast<int>(t));
+        id.push_back(identity);
+    }
+
+    void resizeAll(std::size_t n)
+    {
+        x.resize(n);
+        v.resize(n);
+        rho.resize(n);
+        p.resize(n);
+        m.resize(n);
+        type.resize(n);
+        id.resize(n);
+    }
+
+    std::size_t realCount_ = 0;
+};
+
+} // namespace sph

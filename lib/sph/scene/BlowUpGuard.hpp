@@ -1,0 +1,94 @@
+// BlowUpGuard: a cheap check after every step that the state is still physical. It stops the
+// run at the first particle whose position, velocity or density is not finite, whose density
+// left the band [rhoMin, rhoMax], or which crossed a wall, and says which particle, where,
+// which quantity, and what its nearest neighbours look like.
+#pragma once
+
+#include "sph/particles/ParticleSet.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace sph
+{
+
+template <int Dim>
+class BlowUpGuard
+{
+public:
+    BlowUpGuard(Real rhoMin, Real rhoMax) : rhoMin_(rhoMin), rhoMax_(rhoMax) {}
+
+    // The first failure found, as a message, or nothing. 'crossed(x)' tells whether a position
+    // is behind a wall.
+    template <class CrossedWall>
+    std::optional<std::string> check(const ParticleSet<Dim>& ps, CrossedWall&& crossed) const
+    {
+        const std::size_t n = ps.realCount();
+        std::size_t bad = n;
+        std::string what;
+#pragma omp parallel for schedule(static) reduction(min : bad)
+        for (std::size_t i = 0; i < n; ++i)
+        {
+            if (!ps.x[i].allFinite() || !ps.v[i].allFinite() || !std::isfinite(ps.rho[i]) ||
+                ps.rho[i] < rhoMin_ || ps.rho[i] > rhoMax_ ||
+                (ps.type[i] == static_cast<int>(ParticleType::Fluid) && crossed(ps.x[i])))
+                bad = std::min(bad, i);
+        }
+        if (bad == n) return std::nullopt;
+
+        const std::size_t i = bad;
+        if (!ps.x[i].allFinite()) what = "position is not finite";
+        else if (!ps.v[i].allFinite()) what = "velocity is not finite";
+        else if (!std::isfinite(ps.rho[i])) what = "density is not finite";
+        else if (ps.rho[i] < rhoMin_ || ps.rho[i] > rhoMax_)
+            what = "density " + fmt(ps.rho[i]) + " left the band [" + fmt(rhoMin_) + ", " +
+                   fmt(rhoMax_) + "]";
+        else what = "the particle crossed a wall";
+
+        std::ostringstream s;
+        s << "particle id " << ps.id[i] << " (" << typeName(ps.type[i]) << ") failed: " << what
+          << "\n    " << describe(ps, i) << "\n    nearest neighbours:";
+        std::vector<std::pair<Real, std::size_t>> near;
+        for (std::size_t j = 0; j < ps.size(); ++j)
+            if (j != i && ps.x[j].allFinite() && ps.x[i].allFinite())
+                near.emplace_back((ps.x[j] - ps.x[i]).norm(), j);
+        const std::size_t k = std::min<std::size_t>(5, near.size());
+        std::partial_sort(near.begin(), near.begin() + k, near.end());
+        for (std::size_t a = 0; a < k; ++a)
+            s << "\n      " << describe(ps, near[a].second) << "  distance " << fmt(near[a].first);
+        return s.str();
+    }
+
+private:
+    static std::string fmt(double v)
+    {
+        std::ostringstream s;
+        s.precision(6);
+        s << v;
+        return s.str();
+    }
+    static std::string vec(const Vec<Dim>& a)
+    {
+        std::string s = "(";
+        for (int d = 0; d < Dim; ++d) s += (d ? " " : "") + fmt(a[d]);
+        return s + ")";
+    }
+    static const char* typeName(int t)
+    {
+        return t == 0 ? "fluid" : (t == 1 ? "wall" : "ghost");
+    }
+    static std::string describe(const ParticleSet<Dim>& ps, std::size_t i)
+    {
+        return "id " + std::to_string(ps.id[i]) + " " + typeName(ps.type[i]) + "  x = " +
+               vec(ps.x[i]) + "  U = " + vec(ps.v[i]) + "  rho = " + fmt(ps.rho[i]) +
+               "  p = " + fmt(ps.p[i]);
+    }
+
+    Real rhoMin_, rhoMax_;
+};
+
+} // namespace sph

@@ -1,0 +1,144 @@
+// FluidScene<Model>: the weakly-compressible fluid of the seed paper §2.1, assembled at compile
+// time from a Model (a struct of type aliases naming the kernel, equation of state, term list,
+// wall treatment and integrator of one application).
+//
+// One evaluation of the rates (computeRates) is, in order:
+//   1. pressure of every real particle from its density (equation of state),
+//   2. ghosts rebuilt from the new state (boundary),
+//   3. cell list rebuilt (counting sort) over real particles and ghosts,
+//   4. ONE fused neighbour loop in gather form: each real particle sums all listed pair terms
+//      over its neighbours, then adds the per-particle terms. Each particle writes only its own
+//      rates, so OpenMP needs no atomics and results are bit-identical for any thread count.
+#pragma once
+
+#include "sph/core/Types.hpp"
+#include "sph/neighbour/CellList.hpp"
+#include "sph/neighbour/Domain.hpp"
+#include "sph/particles/ParticleSet.hpp"
+#include "sph/terms/FieldView.hpp"
+#include "sph/terms/PairGeometry.hpp"
+
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <numeric>
+#include <vector>
+
+namespace sph
+{
+
+template <class Model>
+class FluidScene
+{
+public:
+    static constexpr int Dim = Model::dim;
+    using Kernel = typename Model::Kernel;
+    using Eos = typename Model::Eos;
+    using Terms = typename Model::Terms;
+    using Boundary = typename Model::Boundary;
+
+    FluidScene(ParticleSet<Dim> particles, Domain<Dim> domain, Kernel kernel, Eos eos,
+               Terms terms, Boundary boundary)
+        : particles_(std::move(particles)), domain_(domain), kernel_(kernel), eos_(eos),
+          terms_(std::move(terms)), boundary_(std::move(boundary))
+    {
+        updatePressure();
+    }
+
+    // Evaluate d v/dt and d rho/dt of every real particle at 'time'.
+    void computeRates(Real /*time*/)
+    {
+        updatePressure();
+        boundary_.update(particles_, kernel_.support());
+        cells_.build(particles_.x, particles_.size(), domain_, kernel_.support());
+        rates_.resize(particles_.realCount());
+
+        const terms::FieldView<Dim> f(particles_);
+        const std::size_t nReal = particles_.realCount();
+        const Real support2 = kernel_.support() * kernel_.support();
+        const auto& sorted = cells_.sortedIndex();
+        const long nCells = static_cast<long>(cells_.cellCount());
+
+#pragma omp parallel for schedule(static)
+        for (long c = 0; c < nCells; ++c)
+        {
+            // The neighbour cells are found once per cell, not once per particle.
+            std::array<std::size_t, CellList<Dim>::ipow3()> near;
+            int nNear = 0;
+            cells_.forEachNeighbourCell(c, [&](std::size_t nc) { near[nNear++] = nc; });
+
+            for (std::size_t k = cells_.cellStart(c); k < cells_.cellStart(c + 1); ++k)
+            {
+                const std::size_t i = sorted[k];
+                if (i >= nReal) continue;  // ghosts receive no rates
+                terms::Rates<Dim> r;
+                terms::PairGeometry<Dim> g;
+                for (int n = 0; n < nNear; ++n)
+                {
+                    const std::size_t end = cells_.cellStart(near[n] + 1);
+                    for (std::size_t kj = cells_.cellStart(near[n]); kj < end; ++kj)
+                    {
+                        const std::size_t j = sorted[kj];
+                        g.rij = domain_.separation(f.x[i], f.x[j]);
+                        g.r2 = g.rij.squaredNorm();
+                        // r = 0 is the particle itself (or a coincident one, whose gradient is zero).
+                        if (g.r2 >= support2 || g.r2 == 0.0) continue;
+                        g.r = std::sqrt(g.r2);
+                        g.gradW = kernel_.gradient(g.rij, g.r);
+                        if constexpr (Terms::needsW) g.W = kernel_.value(g.r);
+                        terms_.pair(f, i, j, g, r);
+                    }
+                }
+                terms_.particle(i, r);
+                rates_[i] = r;
+            }
+        }
+    }
+
+    // Reorder the real particles by cell so neighbours sit close in memory (ids are kept).
+    void sortByCell()
+    {
+        particles_.clearGhosts();
+        CellList<Dim> cl;
+        cl.build(particles_.x, particles_.realCount(), domain_, kernel_.support());
+        particles_.permuteReal(cl.sortedIndex());
+    }
+
+    // Integrator interface.
+    ParticleSet<Dim>& particles() { return particles_; }
+    const ParticleSet<Dim>& particles() const { return particles_; }
+    const std::vector<terms::Rates<Dim>>& rates() const { return rates_; }
+    Vec<Dim> positionRate(std::size_t i) const { return particles_.v[i]; }
+    bool movesParticle(std::size_t i) const
+    {
+        return particles_.type[i] == static_cast<int>(ParticleType::Fluid);
+    }
+    bool evolvesDensity(std::size_t i) const { return movesParticle(i); }
+    void wrap(Vec<Dim>& x) const { domain_.wrap(x); }
+
+    const Domain<Dim>& domain() const { return domain_; }
+    const Kernel& kernel() const { return kernel_; }
+    const Eos& eos() const { return eos_; }
+    Terms& terms() { return terms_; }
+    const Terms& terms() const { return terms_; }
+    Boundary& boundary() { return boundary_; }
+
+private:
+    void updatePressure()
+    {
+        const std::size_t n = particles_.realCount();
+#pragma omp parallel for schedule(static)
+        for (std::size_t i = 0; i < n; ++i) particles_.p[i] = eos_.pressure(particles_.rho[i]);
+    }
+
+    ParticleSet<Dim> particles_;
+    Domain<Dim> domain_;
+    Kernel kernel_;
+    Eos eos_;
+    Terms terms_;
+    Boundary boundary_;
+    CellList<Dim> cells_;
+    std::vector<terms::Rates<Dim>> rates_;
+};
+
+} // namespace sph

@@ -1,0 +1,45 @@
+// checkModelSchemes: system/sphSchemes against a compiled Model. Each scheme word the case
+// gives (kernel, wallModel, timeIntegration, viscosity) must be the one the program was built
+// with, and an optional term the Model does not list must not be switched on.
+#pragma once
+
+#include "sph/scene/SchemeCheck.hpp"
+#include "sph/terms/ArtificialViscosity.hpp"
+#include "sph/terms/DensityDiffusion.hpp"
+#include "sph/terms/MorrisViscosity.hpp"
+
+namespace sph
+{
+
+// Every keyword any sphSuite application understands in system/sphSchemes; a key outside
+// this list is a misspelling (reported with a suggestion).
+inline const std::vector<std::string>& sphSchemesKeywords()
+{
+    static const std::vector<std::string> keys{
+        "kernel",          "smoothingLengthRatio", "viscosity",        "wallModel",
+        "timeIntegration", "artificialViscosity",  "artificialStress", "xsph",
+        "reorderInterval", "densityBand",         "densityDiffusion"};
+    return keys;
+}
+
+template <class Model>
+void checkModelSchemes(const io::Dictionary& schemes, const std::string& program)
+{
+    schemes.allowKeys(sphSchemesKeywords());
+    checkSchemeWord(schemes, program, "kernel", {Model::Kernel::name});
+    checkSchemeWord(schemes, program, "wallModel", {Model::Boundary::name});
+    checkSchemeWord(schemes, program, "timeIntegration", {Model::Integrator::name});
+    if constexpr (Model::Terms::template has<terms::MorrisViscosity>())
+        checkSchemeWord(schemes, program, "viscosity", {terms::MorrisViscosity::name});
+    else
+        checkTermAbsent(schemes, program, "viscosity");
+    if constexpr (!Model::Terms::template has<terms::DensityDiffusion>())
+        checkTermAbsent(schemes, program, "densityDiffusion");
+    if constexpr (!Model::Terms::template has<terms::ArtificialViscosity>())
+        checkTermAbsent(schemes, program, "artificialViscosity");
+    // Terms of later models; no channel model lists them yet.
+    for (const char* key : {"artificialStress", "xsph"})
+        checkTermAbsent(schemes, program, key);
+}
+
+} // namespace sph

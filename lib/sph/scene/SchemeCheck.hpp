@@ -1,0 +1,44 @@
+// SchemeCheck: the words of system/sphSchemes must match what the application was compiled
+// with (its Model). A mismatch stops the run with a message naming the file, line, key, what
+// the program has and what the case asked for, in the spirit of OpenFOAM's
+// "Unknown type X. Valid types are: (...)".
+#pragma once
+
+#include "sph/io/Dictionary.hpp"
+
+#include <string>
+#include <vector>
+
+namespace sph
+{
+
+// 'key' must be present and equal to one of 'compiled'.
+inline void checkSchemeWord(const io::Dictionary& schemes, const std::string& program,
+                            const std::string& key, const std::vector<std::string>& compiled)
+{
+    const std::string asked = schemes.get<std::string>(key);
+    for (const auto& c : compiled)
+        if (c == asked) return;
+    std::string valid;
+    for (const auto& c : compiled) valid += (valid.empty() ? "" : " ") + c;
+    schemes.fatal(key, program + " was compiled with " + key + " " + compiled.front() +
+                           "; the case asks for '" + asked + "'. Valid: (" + valid + ")");
+}
+
+// An optional term the program was compiled without must not be asked for.
+inline void checkTermAbsent(const io::Dictionary& schemes, const std::string& program,
+                            const std::string& key)
+{
+    if (!schemes.found(key)) return;
+    bool on = true;
+    if (!schemes.isDict(key))
+    {
+        const std::string w = schemes.get<std::string>(key);
+        on = !(w == "off" || w == "no" || w == "none" || w == "false" || w == "0");
+    }
+    if (on)
+        schemes.fatal(key, program + " was compiled without " + key +
+                               "; remove the entry or use an application whose model has it");
+}
+
+} // namespace sph

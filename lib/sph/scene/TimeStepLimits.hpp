@@ -1,0 +1,48 @@
+// TimeStepLimits: the explicit stability limits for a weakly-compressible viscous fluid
+// (Morris, Fox & Zhu 1997, eqs. (33)-(34); Monaghan 1992):
+//   acoustic (CFL)   dt <= 0.25 h / (c0 + |v|max)
+//   viscous          dt <= 0.125 h^2 / nu
+//   body force       dt <= 0.25 sqrt(h / |f|)
+// The time step is safetyFactor times the smallest of these (safetyFactor 1: the published
+// coefficients, which already carry their own margin).
+#pragma once
+
+#include "sph/core/Types.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <string>
+
+namespace sph
+{
+
+struct TimeStepLimits
+{
+    Real h = 0;
+    Real c0 = 0;
+    Real nu = 0;             // kinematic viscosity (0: no viscous limit)
+    Real bodyForce = 0;      // |f| (0: no force limit)
+
+    Real acoustic(Real maxSpeed) const { return 0.25 * h / (c0 + maxSpeed); }
+    Real viscous() const
+    {
+        return nu > 0 ? 0.125 * h * h / nu : std::numeric_limits<Real>::infinity();
+    }
+    Real force() const
+    {
+        return bodyForce > 0 ? 0.25 * std::sqrt(h / bodyForce)
+                             : std::numeric_limits<Real>::infinity();
+    }
+    Real stable(Real maxSpeed) const { return std::min({acoustic(maxSpeed), viscous(), force()}); }
+
+    // Which limit decides, for the log.
+    std::string deciding(Real maxSpeed) const
+    {
+        const Real a = acoustic(maxSpeed), v = viscous(), f = force();
+        if (a <= v && a <= f) return "acoustic";
+        return v <= f ? "viscous" : "body force";
+    }
+};
+
+} // namespace sph

@@ -1,0 +1,126 @@
+// ChannelFlow: the seed paper's channel (§5.1): fluid between plates at y = 0 and y = width,
+// periodic in x over 'length', on a square lattice of spacing dx with the first and last
+// layers dx/2 from the walls (so mirror ghosts sit exactly on the lattice continued through
+// the wall). Walls are ghost-particle walls; the upper one may slide (Couette).
+//
+// Usage (constant/channelProperties):
+//   width        4e-3;          // [m] channel width, > 0
+//   length       2e-3;          // [m] periodic length, > 0
+//   dx           1e-4;          // [m] particle spacing: width/dx and length/dx whole numbers
+//   wallVelocity (1.25e-4 0);   // [m/s] upper plate velocity (Couette only)
+//   bodyForce    (6.25e-5 0);   // [m/s^2] driving force per unit mass (Poiseuille only)
+#pragma once
+
+#include "sph/boundary/GhostWalls.hpp"
+#include "sph/io/Dictionary.hpp"
+#include "sph/neighbour/Domain.hpp"
+#include "sph/particles/ParticleSet.hpp"
+
+#include <cmath>
+#include <string>
+
+namespace sph::setups
+{
+
+enum class ChannelDrive
+{
+    MovingPlate,  // Couette: the upper wall slides at wallVelocity
+    BodyForce     // Poiseuille: a uniform body force, both walls at rest
+};
+
+struct ChannelParameters
+{
+    Real width = 0, length = 0, dx = 0;
+    Vec<2> wallVelocity = Vec<2>::Zero();
+    Vec<2> bodyForce = Vec<2>::Zero();
+    int layersAcross = 0, layersAlong = 0;
+
+    // 'h' is the smoothing length the scheme will use (for the periodic-length check).
+    static ChannelParameters read(const io::Dictionary& d, ChannelDrive drive, Real hOverDx)
+    {
+        ChannelParameters c;
+        const bool plate = drive == ChannelDrive::MovingPlate;
+        d.allowKeys({"width", "length", "dx", plate ? "wallVelocity" : "bodyForce"});
+        c.width = d.getPositive("width");
+        c.length = d.getPositive("length");
+        c.dx = d.getPositive("dx");
+        if (c.dx >= c.width)
+            d.fatal("dx", "dx = " + num(c.dx) + " is not smaller than the channel width = " +
+                              num(c.width));
+        c.layersAcross = wholeCount(d, "width", c.width, c.dx);
+        c.layersAlong = wholeCount(d, "length", c.length, c.dx);
+        if (c.layersAcross < 4)
+            d.fatal("dx", "only " + std::to_string(c.layersAcross) +
+                              " particle layers across the channel; at least 4 are needed");
+        // The minimum image needs the periodic length to hold two kernel supports (4 h).
+        if (c.length < 4.0 * hOverDx * c.dx * (1 - 1e-12))
+            d.fatal("length", "periodic length " + num(c.length) +
+                                  " is shorter than two kernel supports (4 h = " +
+                                  num(4 * hOverDx * c.dx) + "); make it longer or dx smaller");
+        if (plate)
+        {
+            c.wallVelocity = d.get<Vec<2>>("wallVelocity");
+            if (c.wallVelocity[1] != 0.0)
+                d.fatal("wallVelocity", "the plate can only slide along x: the y component "
+                                        "must be 0");
+            if (!c.wallVelocity.allFinite() || c.wallVelocity.norm() == 0.0)
+                d.fatal("wallVelocity", "the plate velocity must be finite and not zero");
+        }
+        else
+        {
+            c.bodyForce = d.get<Vec<2>>("bodyForce");
+            if (c.bodyForce[1] != 0.0)
+                d.fatal("bodyForce", "the driving force must act along the channel (x): its y "
+                                     "component must be 0");
+            if (!c.bodyForce.allFinite() || c.bodyForce.norm() == 0.0)
+                d.fatal("bodyForce", "the body force must be finite and not zero");
+        }
+        return c;
+    }
+
+    ParticleSet<2> particles(Real rho0) const
+    {
+        ParticleSet<2> ps;
+        const Real mass = rho0 * dx * dx;  // per unit depth
+        for (int j = 0; j < layersAcross; ++j)
+            for (int i = 0; i < layersAlong; ++i)
+                ps.addReal(Vec<2>((i + 0.5) * dx, (j + 0.5) * dx), Vec<2>::Zero(), rho0, mass,
+                           ParticleType::Fluid);
+        return ps;
+    }
+
+    Domain<2> domain() const
+    {
+        Domain<2> d;
+        d.lower = Vec<2>(0, 0);
+        d.upper = Vec<2>(length, width);
+        d.periodic = {true, false};
+        return d;
+    }
+
+    boundary::GhostWalls<2> walls() const
+    {
+        return boundary::GhostWalls<2>({{1, 0.0, +1, Vec<2>::Zero()},
+                                        {1, width, -1, wallVelocity}});
+    }
+
+private:
+    static std::string num(double v)
+    {
+        char b[32];
+        std::snprintf(b, sizeof b, "%g", v);
+        return b;
+    }
+
+    static int wholeCount(const io::Dictionary& d, const std::string& key, Real size, Real dx)
+    {
+        const double n = size / dx;
+        const double rounded = std::round(n);
+        if (std::abs(n - rounded) > 1e-6 * rounded)
+            d.fatal("dx", key + " / dx = " + num(n) + " must be a whole number of particle "
+                                                      "layers");
+        return static_cast<int>(rounded);
+    }
+};
+
+} // namespace sph::setups

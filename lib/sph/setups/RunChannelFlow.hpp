@@ -1,0 +1,114 @@
+// runChannelFlow<Model>: the whole of couetteSPH and poiseuilleSPH once their Model is fixed:
+// read the case, build the lattice, walls and terms, and run the time loop with output.
+//
+// Case files read: system/controlDict (RunControl), system/sphSchemes (ModelCheck,
+// smoothingLengthRatio, reorderInterval, densityBand), constant/transportProperties and
+// constant/equationOfState (FluidProperties), constant/channelProperties (ChannelFlow).
+#pragma once
+
+#include "sph/functionObjects/FluidMonitor.hpp"
+#include "sph/io/CaseFiles.hpp"
+#include "sph/io/RunControl.hpp"
+#include "sph/io/VtpWriter.hpp"
+#include "sph/scene/Application.hpp"
+#include "sph/scene/FluidScene.hpp"
+#include "sph/scene/ModelCheck.hpp"
+#include "sph/scene/TimeLoop.hpp"
+#include "sph/setups/ChannelFlow.hpp"
+#include "sph/setups/FluidProperties.hpp"
+
+#include <cstdio>
+#include <iostream>
+
+namespace sph::setups
+{
+
+template <class Model>
+int runChannelFlow(int argc, char** argv, const std::string& program, ChannelDrive drive,
+                   const std::string& description)
+{
+    return runApplication(argc, argv, program, description, [&](const io::ArgList& args) {
+        io::CaseFiles files(args.caseDir());
+        const auto control = io::RunControl::read(files.dict("system/controlDict"), program);
+        const auto& schemes = files.dict("system/sphSchemes");
+        checkModelSchemes<Model>(schemes, program);
+        const Real hOverDx = schemes.found("smoothingLengthRatio")
+                                 ? schemes.getInRange("smoothingLengthRatio", 1.0, 3.0)
+                                 : 1.3;
+        const long reorderInterval =
+            schemes.found("reorderInterval")
+                ? static_cast<long>(schemes.getInRange("reorderInterval", 1, 1e9))
+                : 100;
+        const Vec<2> band = schemes.getOrDefault<Vec<2>>("densityBand", Vec<2>(0.5, 1.5));
+        if (!(band[0] > 0 && band[0] < 1 && band[1] > 1))
+            schemes.fatal("densityBand", "densityBand (low high) is relative to rho0 and needs "
+                                         "0 < low < 1 < high");
+
+        const auto fluid = FluidProperties::read(files);
+        const auto channel =
+            ChannelParameters::read(files.dict("constant/channelProperties"), drive, hOverDx);
+        const Real h = hOverDx * channel.dx;
+
+        // Expected largest speed, for the Mach-number check and the log.
+        const Real L = channel.width;
+        const Real uRef = drive == ChannelDrive::MovingPlate
+                              ? channel.wallVelocity.norm()
+                              : channel.bodyForce.norm() * L * L / (8.0 * fluid.nu);
+        const Real mach = uRef / fluid.c0;
+        const auto& eosDict = files.dict("constant/equationOfState");
+        if (mach >= 1.0)
+            eosDict.fatal("c0", "c0 = " + std::to_string(fluid.c0) + " is below the flow speed " +
+                                    std::to_string(uRef) + " (Mach " + std::to_string(mach) +
+                                    "): the weakly-compressible model needs Mach <= 0.1");
+
+        terms::TermContext<2> ctx;
+        ctx.h = h;
+        ctx.dx = channel.dx;
+        ctx.rho0 = fluid.rho0;
+        ctx.nu = fluid.nu;
+        ctx.c0 = fluid.c0;
+        ctx.bodyForce = channel.bodyForce;
+        ctx.schemes = &schemes;
+
+        FluidScene<Model> scene(channel.particles(fluid.rho0), channel.domain(),
+                                typename Model::Kernel(h), fluid.tait(),
+                                Model::Terms::fromCase(ctx), channel.walls());
+        scene.sortByCell();
+
+        TimeStepLimits limits{h, fluid.c0, fluid.nu, channel.bodyForce.norm()};
+        std::printf("Model   : kernel %s, terms (%s), walls %s, integrator %s\n",
+                    Model::Kernel::name, Model::Terms::names().c_str(), Model::Boundary::name,
+                    Model::Integrator::name);
+        std::printf("Channel : width %g m, length %g m, dx %g m (%d x %d = %zu particles), "
+                    "h = %g dx\n",
+                    channel.width, channel.length, channel.dx, channel.layersAlong,
+                    channel.layersAcross, scene.particles().realCount(), hOverDx);
+        std::printf("Flow    : U_ref %g m/s, Re = U_ref width / nu = %g, Mach = U_ref / c0 = %g\n",
+                    uRef, uRef * L / fluid.nu, mach);
+        std::printf("deltaT  : acoustic %g s, viscous %g s, body force %g s; safety factor %g\n",
+                    limits.acoustic(uRef), limits.viscous(), limits.force(),
+                    control.safetyFactor);
+        if (mach > 0.1)
+            std::printf("Warning : Mach %g > 0.1: density varies by more than about 1%%; "
+                        "raise c0 in constant/equationOfState\n",
+                        mach);
+        if (!control.adjustTimeStep && control.deltaT > limits.stable(uRef))
+            std::printf("Warning : the fixed deltaT %g is above the stability limit %g\n",
+                        control.deltaT, limits.stable(uRef));
+
+        io::VtpWriter writer(files.dir(), files.name());
+        functionObjects::FluidMonitor<2> monitor(files.dir());
+        BlowUpGuard<2> guard(band[0] * fluid.rho0, band[1] * fluid.rho0);
+        TimeLoop<FluidScene<Model>, typename Model::Integrator> loop(
+            scene, control, limits, guard, writer, files.dir(), std::cout);
+        loop.afterStep = [&](Real t, long step, Real dt) {
+            monitor.write(scene.particles(), t, step, dt);
+            if (step % reorderInterval == 0) scene.sortByCell();
+        };
+        loop.run();
+        std::printf("Wrote %zu time(s) to %s.pvd\n", writer.written().size(),
+                    (files.dir() / files.name()).string().c_str());
+    });
+}
+
+} // namespace sph::setups

@@ -1,0 +1,30 @@
+// ContinuityEquation: conservation of mass, seed paper eq. (3),
+//   d rho_i / dt = sum_j m_j (v_i - v_j) . grad_i W_ij.
+// Ghost and wall neighbours take part, so a wall resists compression.
+#pragma once
+
+#include "sph/terms/FieldView.hpp"
+#include "sph/terms/PairGeometry.hpp"
+#include "sph/terms/TermContext.hpp"
+
+namespace sph::terms
+{
+
+class ContinuityEquation
+{
+public:
+    static constexpr const char* name = "continuity";
+    static constexpr bool needsW = false;
+
+    template <int Dim>
+    static ContinuityEquation fromCase(const TermContext<Dim>&) { return {}; }
+
+    template <int Dim>
+    void pair(const FieldView<Dim>& f, std::size_t i, std::size_t j, const PairGeometry<Dim>& g,
+              Rates<Dim>& rates) const
+    {
+        rates.drhodt += f.m[j] * (f.v[i] - f.v[j]).dot(g.gradW);
+    }
+};
+
+} // namespace sph::terms

@@ -1,0 +1,28 @@
+// FieldView: raw pointers to the particle fields, taken once before a neighbour loop so the
+// hot loop reads plain arrays (no vector bounds logic, no indirection through the set).
+#pragma once
+
+#include "sph/core/Types.hpp"
+#include "sph/particles/ParticleSet.hpp"
+
+namespace sph::terms
+{
+
+template <int Dim>
+struct FieldView
+{
+    const Vec<Dim>* x;
+    const Vec<Dim>* v;
+    const Real* rho;
+    const Real* p;
+    const Real* m;
+    const int* type;
+
+    explicit FieldView(const ParticleSet<Dim>& ps)
+        : x(ps.x.data()), v(ps.v.data()), rho(ps.rho.data()), p(ps.p.data()), m(ps.m.data()),
+          type(ps.type.data())
+    {
+    }
+};
+
+} // namespace sph::terms

@@ -1,0 +1,28 @@
+// PairGeometry: what every pair term needs about particles i and j, computed once per pair
+// inside the fused neighbour loop and shared by all terms of a TermList.
+#pragma once
+
+#include "sph/core/Types.hpp"
+
+namespace sph::terms
+{
+
+template <int Dim>
+struct PairGeometry
+{
+    Vec<Dim> rij;    // r_i - r_j (minimum image)
+    Real r2;         // |r_ij|^2
+    Real r;          // |r_ij|
+    Vec<Dim> gradW;  // grad_i W(|r_ij|, h)
+    Real W;          // W(|r_ij|, h); computed only when a term of the list asks for it
+};
+
+// Per-particle sums a term list accumulates for particle i over its neighbours.
+template <int Dim>
+struct Rates
+{
+    Vec<Dim> dvdt = Vec<Dim>::Zero();   // acceleration
+    Real drhodt = 0.0;                  // density rate
+};
+
+} // namespace sph::terms

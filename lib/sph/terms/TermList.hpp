@@ -1,0 +1,108 @@
+// TermList: a compile-time list of terms evaluated together inside ONE neighbour loop
+// (a C++17 fold expression over the pack). A term a scene's Model does not list is not in
+// that scene's binary and costs nothing; W(r) is evaluated only if some listed term needs it.
+//
+// A term provides either or both of
+//   void pair(const FieldView<Dim>&, i, j, const PairGeometry<Dim>&, Rates<Dim>&) const;
+//   void particle(i, Rates<Dim>&) const;        // once per particle, outside the pair loop
+// and declares 'static constexpr bool needsW' if it has pair().
+#pragma once
+
+#include "sph/terms/FieldView.hpp"
+#include "sph/terms/PairGeometry.hpp"
+#include "sph/terms/TermContext.hpp"
+
+#include <string>
+#include <tuple>
+#include <type_traits>
+#include <utility>
+
+namespace sph::terms
+{
+
+namespace detail
+{
+template <class T, class = void>
+struct HasPair : std::false_type {};
+template <class T>
+struct HasPair<T, std::void_t<decltype(T::needsW)>> : std::true_type {};
+
+template <class T, class = void>
+struct HasParticle : std::false_type {};
+template <class T>
+struct HasParticle<T, std::void_t<decltype(&T::particle)>> : std::true_type {};
+
+template <class T>
+constexpr bool needsW()
+{
+    if constexpr (HasPair<T>::value) return T::needsW;
+    else return false;
+}
+} // namespace detail
+
+template <class... Terms>
+class TermList
+{
+public:
+    static constexpr bool needsW = (detail::needsW<Terms>() || ... || false);
+
+    explicit TermList(Terms... terms) : terms_(std::move(terms)...) {}
+
+    // Each listed term builds itself from the case.
+    template <int Dim>
+    static TermList fromCase(const TermContext<Dim>& c)
+    {
+        return TermList(Terms::fromCase(c)...);
+    }
+
+    template <class T>
+    static constexpr bool has() { return (std::is_same_v<T, Terms> || ...); }
+
+    template <int Dim>
+    void pair(const FieldView<Dim>& f, std::size_t i, std::size_t j, const PairGeometry<Dim>& g,
+              Rates<Dim>& rates) const
+    {
+        std::apply(
+            [&](const auto&... term) {
+                (pairOne(term, f, i, j, g, rates), ...);
+            },
+            terms_);
+    }
+
+    template <int Dim>
+    void particle(std::size_t i, Rates<Dim>& rates) const
+    {
+        std::apply([&](const auto&... term) { (particleOne(term, i, rates), ...); }, terms_);
+    }
+
+    template <class T>
+    T& get() { return std::get<T>(terms_); }
+    template <class T>
+    const T& get() const { return std::get<T>(terms_); }
+
+    // Names of the listed terms, for logs and the "terms compiled in" table.
+    static std::string names()
+    {
+        std::string s;
+        ((s += (s.empty() ? "" : " "), s += Terms::name), ...);
+        return s;
+    }
+
+private:
+    template <class T, int Dim>
+    static void pairOne(const T& term, const FieldView<Dim>& f, std::size_t i, std::size_t j,
+                        const PairGeometry<Dim>& g, Rates<Dim>& rates)
+    {
+        if constexpr (detail::HasPair<T>::value) term.pair(f, i, j, g, rates);
+    }
+
+    template <class T, int Dim>
+    static void particleOne(const T& term, std::size_t i, Rates<Dim>& rates)
+    {
+        if constexpr (detail::HasParticle<T>::value) term.particle(i, rates);
+    }
+
+    std::tuple<Terms...> terms_;
+};
+
+} // namespace sph::terms

@@ -1,0 +1,115 @@
+// Cell list against brute force: every pair closer than the cut-off is found exactly once,
+// with and without a periodic axis, also when the periodic axis holds only two cells.
+#define BOOST_TEST_MODULE testCellList
+#include <boost/test/unit_test.hpp>
+
+#include "sph/neighbour/CellList.hpp"
+
+#include <random>
+#include <set>
+
+using namespace sph;
+
+namespace
+{
+using PairSet = std::set<std::pair<std::size_t, std::size_t>>;
+
+PairSet bruteForce(const std::vector<Vec<2>>& x, const Domain<2>& d, double cut)
+{
+    PairSet s;
+    for (std::size_t i = 0; i < x.size(); ++i)
+        for (std::size_t j = 0; j < x.size(); ++j)
+            if (i != j && d.separation(x[i], x[j]).norm() < cut) s.insert({i, j});
+    return s;
+}
+
+PairSet fromCells(const std::vector<Vec<2>>& x, const Domain<2>& d, double cut, std::size_t& dup)
+{
+    CellList<2> cl;
+    cl.build(x, x.size(), d, cut);
+    PairSet s;
+    dup = 0;
+    for (std::size_t i = 0; i < x.size(); ++i)
+        cl.forEachCandidate(cl.cellOf(i), [&](std::size_t j) {
+            if (i != j && d.separation(x[i], x[j]).norm() < cut)
+                if (!s.insert({i, j}).second) ++dup;
+        });
+    return s;
+}
+
+std::vector<Vec<2>> randomCloud(std::size_t n, const Domain<2>& d, unsigned seed)
+{
+    std::mt19937 gen(seed);
+    std::uniform_real_distribution<double> ux(d.lower[0], d.upper[0]), uy(d.lower[1], d.upper[1]);
+    std::vector<Vec<2>> x(n);
+    for (auto& p : x) p = Vec<2>(ux(gen), uy(gen));
+    return x;
+}
+} // namespace
+
+BOOST_AUTO_TEST_CASE(matchesBruteForceWithoutPeriodicity)
+{
+    Domain<2> d;
+    d.upper = Vec<2>(1.0, 0.6);
+    const auto x = randomCloud(800, d, 1);
+    std::size_t dup = 0;
+    const auto cells = fromCells(x, d, 0.07, dup);
+    BOOST_TEST(dup == 0u);
+    BOOST_TEST((cells == bruteForce(x, d, 0.07)));
+    BOOST_TEST(cells.size() > 1000u);  // the test is not vacuous
+}
+
+BOOST_AUTO_TEST_CASE(matchesBruteForceWithPeriodicX)
+{
+    Domain<2> d;
+    d.lower = Vec<2>(-0.2, 0.0);
+    d.upper = Vec<2>(0.8, 0.5);
+    d.periodic = {true, false};
+    const auto x = randomCloud(700, d, 2);
+    std::size_t dup = 0;
+    const auto cells = fromCells(x, d, 0.09, dup);
+    BOOST_TEST(dup == 0u);
+    BOOST_TEST((cells == bruteForce(x, d, 0.09)));
+    // Pairs across the periodic seam exist and were found.
+    bool seam = false;
+    for (const auto& [i, j] : cells) seam |= std::abs(x[i][0] - x[j][0]) > 0.5;
+    BOOST_TEST(seam);
+}
+
+BOOST_AUTO_TEST_CASE(periodicAxisWithTwoCellsCountsEachNeighbourOnce)
+{
+    Domain<2> d;
+    d.upper = Vec<2>(0.25, 1.0);
+    d.periodic = {true, true};
+    const auto x = randomCloud(300, d, 3);
+    std::size_t dup = 0;
+    const auto cells = fromCells(x, d, 0.1, dup);  // 2 cells along x, 10 along y
+    BOOST_TEST(dup == 0u);
+    BOOST_TEST((cells == bruteForce(x, d, 0.1)));
+}
+
+BOOST_AUTO_TEST_CASE(countingSortKeepsEveryParticleOnce)
+{
+    Domain<2> d;
+    d.upper = Vec<2>(1.0, 1.0);
+    const auto x = randomCloud(1000, d, 4);
+    CellList<2> cl;
+    cl.build(x, x.size(), d, 0.05);
+    std::vector<int> seen(x.size(), 0);
+    for (std::size_t c = 0; c < cl.cellCount(); ++c)
+        for (std::size_t k = cl.cellStart(c); k < cl.cellStart(c + 1); ++k)
+        {
+            ++seen[cl.sortedIndex()[k]];
+            BOOST_TEST(cl.cellOf(cl.sortedIndex()[k]) == c);
+        }
+    for (int s : seen) BOOST_TEST(s == 1);
+}
+
+BOOST_AUTO_TEST_CASE(nonFinitePositionIsAnError)
+{
+    Domain<2> d;
+    d.upper = Vec<2>(1.0, 1.0);
+    std::vector<Vec<2>> x{Vec<2>(0.1, 0.1), Vec<2>(0.2, std::nan(""))};
+    CellList<2> cl;
+    BOOST_CHECK_THROW(cl.build(x, x.size(), d, 0.1), sph::FatalError);
+}

@@ -1,0 +1,120 @@
+// Each fluid term on a two-particle case: sign (direction of the force), Newton's third law
+// (m_i a_i = -m_j a_j) and the value against the formula written out by hand.
+#define BOOST_TEST_MODULE testPairTerms
+#include <boost/test/unit_test.hpp>
+
+#include "sph/kernels/CubicSpline.hpp"
+#include "sph/particles/ParticleSet.hpp"
+#include "sph/terms/BodyForce.hpp"
+#include "sph/terms/ContinuityEquation.hpp"
+#include "sph/terms/MorrisViscosity.hpp"
+#include "sph/terms/PressureGradient.hpp"
+#include "sph/terms/TermList.hpp"
+
+using namespace sph;
+using namespace sph::terms;
+
+namespace
+{
+struct TwoParticles
+{
+    ParticleSet<2> ps;
+    kernels::CubicSpline<2> W{1.3};
+
+    TwoParticles(Vec<2> xj, Vec<2> vi, Vec<2> vj, double pi, double pj)
+    {
+        ps.addReal(Vec<2>(0, 0), vi, 1000.0, 1.0, ParticleType::Fluid);
+        ps.addReal(xj, vj, 1002.0, 1.5, ParticleType::Fluid);
+        ps.p[0] = pi;
+        ps.p[1] = pj;
+    }
+
+    PairGeometry<2> geometry(std::size_t i, std::size_t j) const
+    {
+        PairGeometry<2> g;
+        g.rij = ps.x[i] - ps.x[j];
+        g.r2 = g.rij.squaredNorm();
+        g.r = std::sqrt(g.r2);
+        g.gradW = W.gradient(g.rij, g.r);
+        g.W = W.value(g.r);
+        return g;
+    }
+
+    template <class Term>
+    std::pair<Rates<2>, Rates<2>> apply(const Term& t) const
+    {
+        FieldView<2> f(ps);
+        Rates<2> ri, rj;
+        t.pair(f, 0, 1, geometry(0, 1), ri);
+        t.pair(f, 1, 0, geometry(1, 0), rj);
+        return {ri, rj};
+    }
+};
+} // namespace
+
+BOOST_AUTO_TEST_CASE(pressureRepelsAndConservesMomentum)
+{
+    TwoParticles c(Vec<2>(1.0, 0.4), Vec<2>::Zero(), Vec<2>::Zero(), 50.0, 80.0);
+    auto [ri, rj] = c.apply(PressureGradient{});
+    const Vec<2> rij = c.ps.x[0] - c.ps.x[1];
+    BOOST_TEST(ri.dvdt.dot(rij) > 0.0);  // i pushed away from j
+    BOOST_TEST((c.ps.m[0] * ri.dvdt + c.ps.m[1] * rj.dvdt).norm() < 1e-15);
+    const auto g = c.geometry(0, 1);
+    const Vec<2> expected =
+        -c.ps.m[1] * (50.0 / (1000.0 * 1000.0) + 80.0 / (1002.0 * 1002.0)) * g.gradW;
+    BOOST_TEST((ri.dvdt - expected).norm() < 1e-15);
+}
+
+BOOST_AUTO_TEST_CASE(morrisViscosityIsDiffusiveAndConservesMomentum)
+{
+    const double mu = 1e-3;
+    TwoParticles c(Vec<2>(0.9, -0.5), Vec<2>(1.0, 0.2), Vec<2>(-0.5, 0.3), 0, 0);
+    MorrisViscosity visc(mu, c.W.h());
+    auto [ri, rj] = c.apply(visc);
+    const Vec<2> vij = c.ps.v[0] - c.ps.v[1];
+    BOOST_TEST(ri.dvdt.dot(vij) < 0.0);  // v_i pulled towards v_j: relative motion decays
+    BOOST_TEST((c.ps.m[0] * ri.dvdt + c.ps.m[1] * rj.dvdt).norm() < 1e-18);
+    const auto g = c.geometry(0, 1);
+    const double eta2 = 0.01 * c.W.h() * c.W.h();
+    const Vec<2> expected = 2 * mu * c.ps.m[1] / (1000.0 * 1002.0) * g.rij.dot(g.gradW) /
+                            (g.r2 + eta2) * vij;
+    BOOST_TEST((ri.dvdt - expected).norm() < 1e-18);
+}
+
+BOOST_AUTO_TEST_CASE(continuityCompressesApproachingParticles)
+{
+    // i moves towards j: density must rise at both.
+    TwoParticles c(Vec<2>(1.1, 0.0), Vec<2>(0.3, 0.0), Vec<2>(-0.1, 0.0), 0, 0);
+    auto [ri, rj] = c.apply(ContinuityEquation{});
+    BOOST_TEST(ri.drhodt > 0.0);
+    BOOST_TEST(rj.drhodt > 0.0);
+    const auto g = c.geometry(0, 1);
+    BOOST_TEST(ri.drhodt == c.ps.m[1] * (c.ps.v[0] - c.ps.v[1]).dot(g.gradW),
+               boost::test_tools::tolerance(1e-14));
+}
+
+BOOST_AUTO_TEST_CASE(bodyForceAddsOncePerParticle)
+{
+    TermList<ContinuityEquation, BodyForce<2>> list(ContinuityEquation{},
+                                                     BodyForce<2>(Vec<2>(2.0, -9.81)));
+    Rates<2> r;
+    list.particle(0, r);
+    BOOST_TEST((r.dvdt - Vec<2>(2.0, -9.81)).norm() == 0.0);
+    BOOST_TEST(r.drhodt == 0.0);
+}
+
+BOOST_AUTO_TEST_CASE(termListFusesTermsAndSkipsKernelValueWhenUnused)
+{
+    using List = TermList<ContinuityEquation, PressureGradient, MorrisViscosity>;
+    static_assert(!List::needsW, "no listed term needs W");
+    static_assert(List::has<MorrisViscosity>() && !List::has<BodyForce<2>>());
+    TwoParticles c(Vec<2>(1.0, 0.4), Vec<2>(0.1, 0), Vec<2>(0, 0.2), 50.0, 80.0);
+    List list(ContinuityEquation{}, PressureGradient{}, MorrisViscosity(1e-3, c.W.h()));
+    auto [fused, unused] = c.apply(list);
+    auto [a, a2] = c.apply(ContinuityEquation{});
+    auto [b, b2] = c.apply(PressureGradient{});
+    auto [v, v2] = c.apply(MorrisViscosity(1e-3, c.W.h()));
+    BOOST_TEST(fused.drhodt == a.drhodt);
+    BOOST_TEST((fused.dvdt - (b.dvdt + v.dvdt)).norm() < 1e-16);
+    BOOST_TEST(List::names() == "continuity pressure Morris");
+}
