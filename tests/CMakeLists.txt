@@ -14,3 +14,25 @@ foreach(src ${UNIT_TEST_SOURCES})
     get_filename_component(stem ${src} NAME_WE)
     sph_unit_test(${stem} ${src})
 endforeach()
+
+# Smoke: every tutorial for a short physical time (its own dictionaries otherwise unchanged).
+set(SPH_TEST_WORK ${CMAKE_BINARY_DIR}/testRuns)
+foreach(tutorial couette poiseuille)
+    add_test(NAME smoke_${tutorial}
+             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/smoke/smokeTutorial.sh ${CMAKE_BINARY_DIR}/bin
+                     ${PROJECT_SOURCE_DIR}/tutorials/${tutorial} ${SPH_TEST_WORK}/smoke 0.2)
+    set_tests_properties(smoke_${tutorial} PROPERTIES LABELS smoke)
+endforeach()
+
+# Regression: every bad input gives its clear error and exit code 1.
+add_test(NAME badInputs
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/regression/badInputs.sh ${CMAKE_BINARY_DIR}/bin
+                 ${PROJECT_SOURCE_DIR}/tutorials ${SPH_TEST_WORK}/badInputs)
+set_tests_properties(badInputs PROPERTIES LABELS regression)
+
+# Validation gates at the resolution the issue gates (40 particles across); the full
+# three-resolution studies are ./Allrun (validation/*/Allrun without arguments).
+add_test(NAME validation_couette COMMAND ${PROJECT_SOURCE_DIR}/validation/couette/Allrun 40)
+add_test(NAME validation_poiseuille COMMAND ${PROJECT_SOURCE_DIR}/validation/poiseuille/Allrun 40)
+set_tests_properties(validation_couette validation_poiseuille PROPERTIES
+                     LABELS validation ENVIRONMENT "SPH_BIN=${CMAKE_BINARY_DIR}/bin" TIMEOUT 1500)

@@ -7,10 +7,8 @@
 #include "sph/eos/Tait.hpp"
 #include "sph/integrators/PredictorCorrector.hpp"
 #include "sph/kernels/CubicSpline.hpp"
-#include "sph/terms/ArtificialViscosity.hpp"
 #include "sph/terms/BodyForce.hpp"
 #include "sph/terms/ContinuityEquation.hpp"
-#include "sph/terms/DensityDiffusion.hpp"
 #include "sph/terms/MorrisViscosity.hpp"
 #include "sph/terms/PressureGradient.hpp"
 #include "sph/terms/TermList.hpp"
@@ -21,10 +19,8 @@ struct PoiseuilleModel
     using Kernel = sph::kernels::CubicSpline<dim>;
     using Eos = sph::eos::Tait;
     using Terms = sph::terms::TermList<sph::terms::ContinuityEquation,
-                                       sph::terms::DensityDiffusion,
                                        sph::terms::PressureGradient,
                                        sph::terms::MorrisViscosity,
-                                       sph::terms::ArtificialViscosity,
                                        sph::terms::BodyForce<dim>>;
     using Boundary = sph::boundary::GhostWalls<dim>;
     using Integrator = sph::integrators::PredictorCorrector<dim>;

@@ -1,15 +1,28 @@
 // GhostWalls: planar rigid walls represented by ghost (mirror) particles, seed paper §4.1
 // (Libersky et al. 1993, ref. [1]). Before every force evaluation each fluid particle within
 // the kernel support of a wall is reflected across it; the ghost carries the particle's mass,
-// density and pressure and the velocity 2 v_wall - v, so the wall is impermeable (normal
-// component reversed) and no-slip against its own velocity (tangential component mirrored
-// about v_wall: the moving Couette plate works the same way as a fixed wall).
+// density and pressure.
+//
+// A ghost has two velocities, as Adami, Hu & Adams (2012, J. Comput. Phys. 231, 7057) separate
+// them for wall particles:
+//  - its kinematic velocity v: the velocity at which the mirror image really moves (tangential
+//    component as the source's, normal component reversed). The continuity equation and the
+//    artificial viscosity use it, so the density rate stays the time derivative of the actual
+//    particle configuration;
+//  - its viscous velocity 2 v_wall - v_source (the seed's "opposite velocity"), which the
+//    viscous term uses: it makes the wall no-slip against its own velocity, so the moving
+//    Couette plate works the same way as a fixed wall.
+// Giving the ghost the no-slip velocity in the continuity equation too (the seed's literal
+// reading) makes near-wall density, and so pressure, oscillate as particle rows slide past
+// their mirror rows, which do not move the way that velocity says: the "pressure waves from
+// the boundary" the seed reports (§5.1). validation/poiseuille measures both.
 // Near a corner of two walls the double reflection is added too, so corners are closed.
 // Ghosts are never integrated; periodic directions need no extra copies because pair
 // separations use the minimum image.
 //
 // Usage: the case's geometry dictionary places the walls; system/sphSchemes says
 //   wallModel ghostParticles;
+//   ghostVelocity kinematic;    // default; 'noSlip' gives ghosts 2 v_wall - v in every term
 #pragma once
 
 #include "sph/core/Types.hpp"
@@ -35,8 +48,21 @@ class GhostWalls
 public:
     static constexpr const char* name = "ghostParticles";
 
+    // Which velocity a ghost moves with in the continuity equation (see the header comment).
+    enum class GhostVelocity
+    {
+        Kinematic,  // the mirror image's own motion (default)
+        NoSlip      // 2 v_wall - v everywhere (the seed's literal reading)
+    };
+
     GhostWalls() = default;
-    explicit GhostWalls(std::vector<PlaneWall<Dim>> walls) : walls_(std::move(walls)) {}
+    explicit GhostWalls(std::vector<PlaneWall<Dim>> walls,
+                        GhostVelocity kind = GhostVelocity::Kinematic)
+        : walls_(std::move(walls)), kind_(kind)
+    {
+    }
+
+    GhostVelocity ghostVelocity() const { return kind_; }
 
     const std::vector<PlaneWall<Dim>>& walls() const { return walls_; }
     std::vector<PlaneWall<Dim>>& walls() { return walls_; }
@@ -63,7 +89,8 @@ public:
             for (int subset = 1; subset < (1 << count); ++subset)
             {
                 Vec<Dim> pos = ps.x[i];
-                Vec<Dim> vel = ps.v[i];
+                Vec<Dim> vel = ps.v[i];        // kinematic: the mirror image's own motion
+                Vec<Dim> viscous = ps.v[i];    // no-slip: 2 v_wall - v
                 int axesUsed = 0;
                 bool valid = true;
                 for (int k = 0; k < count && valid; ++k)
@@ -73,9 +100,11 @@ public:
                     if (axesUsed & (1 << wall.axis)) valid = false;
                     axesUsed |= 1 << wall.axis;
                     pos[wall.axis] = 2.0 * wall.position - pos[wall.axis];
-                    vel = 2.0 * wall.velocity - vel;
+                    vel[wall.axis] = 2.0 * wall.velocity[wall.axis] - vel[wall.axis];
+                    viscous = 2.0 * wall.velocity - viscous;
                 }
-                if (valid) ps.addGhost(pos, vel, i);
+                if (!valid) continue;
+                ps.addGhost(pos, kind_ == GhostVelocity::Kinematic ? vel : viscous, viscous, i);
             }
         }
     }
@@ -90,6 +119,7 @@ public:
 
 private:
     std::vector<PlaneWall<Dim>> walls_;
+    GhostVelocity kind_ = GhostVelocity::Kinematic;
 };
 
 } // namespace sph::boundary

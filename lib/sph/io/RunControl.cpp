@@ -1,3 +1,4 @@
+#include "sph/core/Format.hpp"
 #include "sph/io/RunControl.hpp"
 
 #include <cmath>
@@ -47,8 +48,8 @@ RunControl RunControl::read(const Dictionary& d, const std::string& programName)
         d.fatal("writeInterval", "with 'writeControl timeStep;' writeInterval counts steps and "
                                  "must be a whole number");
     if (rc.writeControl == WriteControl::AdjustableRunTime && rc.writeInterval > rc.endTime)
-        d.fatal("writeInterval", "writeInterval = " + std::to_string(rc.writeInterval) +
-                                     " is longer than endTime = " + std::to_string(rc.endTime) +
+        d.fatal("writeInterval", "writeInterval = " + str(rc.writeInterval) +
+                                     " is longer than endTime = " + str(rc.endTime) +
                                      ": nothing but the initial state would be written");
     if (d.found("logInterval"))
     {

@@ -9,6 +9,7 @@
 // has fewer than three cells.
 #pragma once
 
+#include "sph/core/Format.hpp"
 #include "sph/core/FatalError.hpp"
 #include "sph/core/Types.hpp"
 #include "sph/neighbour/Domain.hpp"
@@ -132,7 +133,7 @@ private:
                 const Real span = hi - lo;
                 const double count = std::floor(span / minCellSize) + 1.0;
                 if (count > 1.0e8)
-                    throw FatalError("cell list: particles spread over " + std::to_string(span) +
+                    throw FatalError("cell list: particles spread over " + str(span) +
                                      " along axis " + std::to_string(a) +
                                      ", far beyond the domain (the simulation has blown up?)");
                 cells_[a] = static_cast<int>(count);

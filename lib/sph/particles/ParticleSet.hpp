@@ -35,6 +35,9 @@ public:
     std::vector<Real> m;         // mass
     std::vector<int> type;       // ParticleType
     std::vector<std::int64_t> id;  // stable identity, survives reordering; ghosts: -1 - source
+    // Ghosts only (index k = ghost realCount() + k): the velocity viscous terms see, which for a
+    // no-slip mirror differs from the ghost's kinematic velocity v (see GhostWalls).
+    std::vector<Vec<Dim>> ghostViscousVelocity;
 
     std::size_t size() const { return x.size(); }
     std::size_t realCount() const { return realCount_; }
@@ -48,14 +51,21 @@ public:
         ++realCount_;
     }
 
-    // Append a ghost; 'source' is the index of the real particle it mirrors.
-    void addGhost(const Vec<Dim>& pos, const Vec<Dim>& vel, std::size_t source)
+    // Append a ghost; 'source' is the index of the real particle it mirrors. 'vel' is how the
+    // ghost moves (continuity, artificial viscosity), 'viscousVel' what viscous terms see.
+    void addGhost(const Vec<Dim>& pos, const Vec<Dim>& vel, const Vec<Dim>& viscousVel,
+                  std::size_t source)
     {
         push(pos, vel, rho[source], p[source], m[source], ParticleType::Ghost,
              -1 - static_cast<std::int64_t>(source));
+        ghostViscousVelocity.push_back(viscousVel);
     }
 
-    void clearGhosts() { resizeAll(realCount_); }
+    void clearGhosts()
+    {
+        resizeAll(realCount_);
+        ghostViscousVelocity.clear();
+    }
 
     // Reorder the real particles so that new index k holds old index order[k]
     // (order is a permutation of [0, realCount())). Ghosts must have been cleared.

@@ -18,7 +18,8 @@ inline const std::vector<std::string>& sphSchemesKeywords()
     static const std::vector<std::string> keys{
         "kernel",          "smoothingLengthRatio", "viscosity",        "wallModel",
         "timeIntegration", "artificialViscosity",  "artificialStress", "xsph",
-        "reorderInterval", "densityBand",         "densityDiffusion"};
+        "reorderInterval", "densityBand",         "densityDiffusion",
+        "ghostVelocity"};
     return keys;
 }
 

@@ -12,6 +12,7 @@
 #pragma once
 
 #include "sph/boundary/GhostWalls.hpp"
+#include "sph/core/Format.hpp"
 #include "sph/io/Dictionary.hpp"
 #include "sph/neighbour/Domain.hpp"
 #include "sph/particles/ParticleSet.hpp"
@@ -45,8 +46,8 @@ struct ChannelParameters
         c.length = d.getPositive("length");
         c.dx = d.getPositive("dx");
         if (c.dx >= c.width)
-            d.fatal("dx", "dx = " + num(c.dx) + " is not smaller than the channel width = " +
-                              num(c.width));
+            d.fatal("dx", "dx = " + str(c.dx) + " is not smaller than the channel width = " +
+                              str(c.width));
         c.layersAcross = wholeCount(d, "width", c.width, c.dx);
         c.layersAlong = wholeCount(d, "length", c.length, c.dx);
         if (c.layersAcross < 4)
@@ -54,9 +55,9 @@ struct ChannelParameters
                               " particle layers across the channel; at least 4 are needed");
         // The minimum image needs the periodic length to hold two kernel supports (4 h).
         if (c.length < 4.0 * hOverDx * c.dx * (1 - 1e-12))
-            d.fatal("length", "periodic length " + num(c.length) +
+            d.fatal("length", "periodic length " + str(c.length) +
                                   " is shorter than two kernel supports (4 h = " +
-                                  num(4 * hOverDx * c.dx) + "); make it longer or dx smaller");
+                                  str(4 * hOverDx * c.dx) + "); make it longer or dx smaller");
         if (plate)
         {
             c.wallVelocity = d.get<Vec<2>>("wallVelocity");
@@ -98,26 +99,19 @@ struct ChannelParameters
         return d;
     }
 
-    boundary::GhostWalls<2> walls() const
+    boundary::GhostWalls<2> walls(boundary::GhostWalls<2>::GhostVelocity kind) const
     {
-        return boundary::GhostWalls<2>({{1, 0.0, +1, Vec<2>::Zero()},
-                                        {1, width, -1, wallVelocity}});
+        return boundary::GhostWalls<2>(
+            {{1, 0.0, +1, Vec<2>::Zero()}, {1, width, -1, wallVelocity}}, kind);
     }
 
 private:
-    static std::string num(double v)
-    {
-        char b[32];
-        std::snprintf(b, sizeof b, "%g", v);
-        return b;
-    }
-
     static int wholeCount(const io::Dictionary& d, const std::string& key, Real size, Real dx)
     {
         const double n = size / dx;
         const double rounded = std::round(n);
         if (std::abs(n - rounded) > 1e-6 * rounded)
-            d.fatal("dx", key + " / dx = " + num(n) + " must be a whole number of particle "
+            d.fatal("dx", key + " / dx = " + str(n) + " must be a whole number of particle "
                                                       "layers");
         return static_cast<int>(rounded);
     }

@@ -6,6 +6,7 @@
 // constant/equationOfState (FluidProperties), constant/channelProperties (ChannelFlow).
 #pragma once
 
+#include "sph/core/Format.hpp"
 #include "sph/functionObjects/FluidMonitor.hpp"
 #include "sph/io/CaseFiles.hpp"
 #include "sph/io/RunControl.hpp"
@@ -44,6 +45,9 @@ int runChannelFlow(int argc, char** argv, const std::string& program, ChannelDri
             schemes.fatal("densityBand", "densityBand (low high) is relative to rho0 and needs "
                                          "0 < low < 1 < high");
 
+        using Ghosts = boundary::GhostWalls<2>;
+        const bool noSlipGhosts = schemes.found("ghostVelocity") &&
+                                  schemes.getWord("ghostVelocity", {"kinematic", "noSlip"}) == "noSlip";
         const auto fluid = FluidProperties::read(files);
         const auto channel =
             ChannelParameters::read(files.dict("constant/channelProperties"), drive, hOverDx);
@@ -57,8 +61,8 @@ int runChannelFlow(int argc, char** argv, const std::string& program, ChannelDri
         const Real mach = uRef / fluid.c0;
         const auto& eosDict = files.dict("constant/equationOfState");
         if (mach >= 1.0)
-            eosDict.fatal("c0", "c0 = " + std::to_string(fluid.c0) + " is below the flow speed " +
-                                    std::to_string(uRef) + " (Mach " + std::to_string(mach) +
+            eosDict.fatal("c0", "c0 = " + str(fluid.c0) + " is below the flow speed " +
+                                    str(uRef) + " (Mach " + str(mach) +
                                     "): the weakly-compressible model needs Mach <= 0.1");
 
         terms::TermContext<2> ctx;
@@ -72,7 +76,9 @@ int runChannelFlow(int argc, char** argv, const std::string& program, ChannelDri
 
         FluidScene<Model> scene(channel.particles(fluid.rho0), channel.domain(),
                                 typename Model::Kernel(h), fluid.tait(),
-                                Model::Terms::fromCase(ctx), channel.walls());
+                                Model::Terms::fromCase(ctx),
+                                channel.walls(noSlipGhosts ? Ghosts::GhostVelocity::NoSlip
+                                                           : Ghosts::GhostVelocity::Kinematic));
         scene.sortByCell();
 
         TimeStepLimits limits{h, fluid.c0, fluid.nu, channel.bodyForce.norm()};

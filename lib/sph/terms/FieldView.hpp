@@ -17,11 +17,21 @@ struct FieldView
     const Real* p;
     const Real* m;
     const int* type;
+    std::size_t realCount;
+    const Vec<Dim>* ghostViscousVelocity;
 
     explicit FieldView(const ParticleSet<Dim>& ps)
         : x(ps.x.data()), v(ps.v.data()), rho(ps.rho.data()), p(ps.p.data()), m(ps.m.data()),
-          type(ps.type.data())
+          type(ps.type.data()), realCount(ps.realCount()),
+          ghostViscousVelocity(ps.ghostViscousVelocity.data())
     {
+    }
+
+    // The velocity of j as viscous terms see it: its own for a real particle, the no-slip
+    // mirror velocity for a ghost.
+    const Vec<Dim>& viscousVelocity(std::size_t j) const
+    {
+        return j < realCount ? v[j] : ghostViscousVelocity[j - realCount];
     }
 };
 

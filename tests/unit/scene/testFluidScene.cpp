@@ -161,9 +161,19 @@ BOOST_AUTO_TEST_CASE(ghostsMirrorPositionAndVelocityAboutAMovingWall)
     const std::size_t g = ps.realCount();
     BOOST_TEST(ps.x[g][0] == 0.5);
     BOOST_TEST(ps.x[g][1] == 1.1, boost::test_tools::tolerance(1e-15));
-    // 2 v_wall - v: tangential mirrored about the plate speed, normal reversed.
-    BOOST_TEST(ps.v[g][0] == 1.8, boost::test_tools::tolerance(1e-15));
+    // Kinematic velocity: the mirror image moves along with its source, normal reversed.
+    BOOST_TEST(ps.v[g][0] == 0.2, boost::test_tools::tolerance(1e-15));
     BOOST_TEST(ps.v[g][1] == -0.05, boost::test_tools::tolerance(1e-15));
+    // Viscous (no-slip) velocity 2 v_wall - v: tangential mirrored about the plate speed.
+    BOOST_TEST(ps.ghostViscousVelocity[0][0] == 1.8, boost::test_tools::tolerance(1e-15));
+    BOOST_TEST(ps.ghostViscousVelocity[0][1] == -0.05, boost::test_tools::tolerance(1e-15));
+    // The seed's literal choice gives the no-slip velocity to every term.
+    ParticleSet<2> ps2;
+    ps2.addReal(Vec<2>(0.5, 0.9), Vec<2>(0.2, 0.05), 1000.0, 1.0, ParticleType::Fluid);
+    boundary::GhostWalls<2>({{1, 1.0, -1, Vec<2>(1.0, 0.0)}},
+                            boundary::GhostWalls<2>::GhostVelocity::NoSlip)
+        .update(ps2, 0.3);
+    BOOST_TEST(ps2.v[1][0] == 1.8, boost::test_tools::tolerance(1e-15));
     BOOST_TEST(walls.crossed(Vec<2>(0.3, 1.01)));
     BOOST_TEST(!walls.crossed(Vec<2>(0.3, 0.99)));
 }
@@ -178,6 +188,7 @@ BOOST_AUTO_TEST_CASE(cornerGetsTheDoubleReflection)
     bool corner = false;
     for (std::size_t g = ps.realCount(); g < ps.size(); ++g)
         corner |= (ps.x[g] - Vec<2>(-0.1, -0.1)).norm() < 1e-15 &&
-                  (ps.v[g] - Vec<2>(0.3, 0.4)).norm() < 1e-15;
+                  (ps.v[g] - Vec<2>(-0.3, -0.4)).norm() < 1e-15 &&
+                  (ps.ghostViscousVelocity[g - ps.realCount()] - Vec<2>(0.3, 0.4)).norm() < 1e-15;
     BOOST_TEST(corner);
 }

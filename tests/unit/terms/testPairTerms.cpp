@@ -5,7 +5,9 @@
 
 #include "sph/kernels/CubicSpline.hpp"
 #include "sph/particles/ParticleSet.hpp"
+#include "sph/terms/ArtificialViscosity.hpp"
 #include "sph/terms/BodyForce.hpp"
+#include "sph/terms/DensityDiffusion.hpp"
 #include "sph/terms/ContinuityEquation.hpp"
 #include "sph/terms/MorrisViscosity.hpp"
 #include "sph/terms/PressureGradient.hpp"
@@ -117,4 +119,35 @@ BOOST_AUTO_TEST_CASE(termListFusesTermsAndSkipsKernelValueWhenUnused)
     BOOST_TEST(fused.drhodt == a.drhodt);
     BOOST_TEST((fused.dvdt - (b.dvdt + v.dvdt)).norm() < 1e-16);
     BOOST_TEST(List::names() == "continuity pressure Morris");
+}
+
+BOOST_AUTO_TEST_CASE(artificialViscosityRemovesKineticEnergyOfApproachingPairOnly)
+{
+    // Seed eqs. (16)-(17): Pi_ij > 0 only for approaching particles; the pair's kinetic energy
+    // must decrease (PHYSICS-NOTES' test of the sign), momentum is conserved.
+    ArtificialViscosity av(1.0, 1.0, 10.0, 1.3);
+    TwoParticles approaching(Vec<2>(1.0, 0.4), Vec<2>(0.5, 0.1), Vec<2>(-0.2, 0.0), 0, 0);
+    auto [ri, rj] = approaching.apply(av);
+    const auto& ps = approaching.ps;
+    const double dKdt = ps.m[0] * ps.v[0].dot(ri.dvdt) + ps.m[1] * ps.v[1].dot(rj.dvdt);
+    BOOST_TEST(dKdt < 0.0);
+    BOOST_TEST((ps.m[0] * ri.dvdt + ps.m[1] * rj.dvdt).norm() < 1e-14);
+    // Receding pair: no artificial viscosity at all.
+    TwoParticles receding(Vec<2>(1.0, 0.4), Vec<2>(-0.5, 0.1), Vec<2>(0.2, 0.0), 0, 0);
+    auto [qi, qj] = receding.apply(av);
+    BOOST_TEST(qi.dvdt.norm() == 0.0);
+    BOOST_TEST(qj.dvdt.norm() == 0.0);
+}
+
+BOOST_AUTO_TEST_CASE(densityDiffusionMovesDensityFromDenseToLightAndConservesMass)
+{
+    TwoParticles c(Vec<2>(1.0, 0.4), Vec<2>::Zero(), Vec<2>::Zero(), 0, 0);  // rho 1000, 1002
+    DensityDiffusion dd(0.1, c.W.h(), 10.0);
+    auto [ri, rj] = c.apply(dd);
+    BOOST_TEST(ri.drhodt > 0.0);  // i is the lighter one
+    BOOST_TEST(rj.drhodt < 0.0);
+    // Volume-weighted rates cancel: total mass sum_i V_i rho_i is unchanged to first order.
+    const auto& ps = c.ps;
+    const double vi = ps.m[0] / ps.rho[0], vj = ps.m[1] / ps.rho[1];
+    BOOST_TEST(std::abs(vi * ri.drhodt + vj * rj.drhodt) < 1e-14 * std::abs(vi * ri.drhodt));
 }

@@ -1,0 +1,78 @@
+#!/bin/bash
+# Bad input, end to end: each case edits a copy of a tutorial into something wrong, runs the
+# application, and checks that it stops with exit code 1 and a message that names the file,
+# the key and what is wrong (never a crash, never a silent default).
+# Usage: badInputs.sh BIN_DIR TUTORIALS_DIR WORK_DIR
+set -u
+bin=$1 tutorials=$2 work=$3
+mkdir -p "$work"
+pass=0 fail=0
+
+# check NAME TUTORIAL EXPECTED_FILE EXPECTED_TEXT EDIT_COMMAND...
+# EDIT_COMMAND runs inside the copied case; EXPECTED_TEXT is a grep -E pattern for stderr.
+check()
+{
+    local name=$1 tutorial=$2 file=$3 text=$4
+    shift 4
+    local dir=$work/$name
+    rm -rf "$dir" && cp -r "$tutorials/$tutorial" "$dir"
+    rm -rf "$dir"/VTK "$dir"/postProcessing "$dir"/*.pvd
+    ( cd "$dir" && eval "$@" )
+    local app
+    app=$(awk '$1 == "application" { gsub(";", "", $2); print $2 }' "$tutorials/$tutorial/system/controlDict")
+    ( cd "$dir" && timeout 60 "$bin/$app" > stdout.txt 2> stderr.txt )
+    local code=$?
+    if [ $code -ne 1 ]; then
+        echo "FAIL $name: exit code $code, expected 1"; sed 's/^/    /' "$dir/stderr.txt" | head -5; fail=$((fail + 1)); return
+    fi
+    if ! grep -qF "$file" "$dir/stderr.txt" || ! grep -qE "$text" "$dir/stderr.txt"; then
+        echo "FAIL $name: message lacks '$file' or /$text/:"; sed 's/^/    /' "$dir/stderr.txt"; fail=$((fail + 1)); return
+    fi
+    echo "ok   $name: $(grep -m1 -A1 'FATAL' "$dir/stderr.txt" | tail -1 | sed 's/^ *//' | cut -c1-110)"
+    pass=$((pass + 1))
+}
+
+C=constant/channelProperties T=constant/transportProperties E=constant/equationOfState
+S=system/sphSchemes D=system/controlDict
+check missingKey couette $T "missing required keyword 'nu'" "sed -i '/^nu /d' $T"
+check misspeltKey couette $C "unknown keyword 'widht'.*did you mean 'width'" "sed -i 's/^width /widht /' $C"
+check misspeltMissing poiseuille $C "unknown keyword 'bodyforce'.*did you mean 'bodyForce'" "sed -i 's/^bodyForce /bodyforce /' $C"
+check wrongType couette $T "expected a number, found .abc." "sed -i 's/^nu .*/nu abc;/' $T"
+check negativeViscosity couette $T "'nu' must be positive" "sed -i 's/^nu .*/nu -1e-6;/' $T"
+check zeroDensity poiseuille $T "'rho0' must be positive" "sed -i 's/^rho0 .*/rho0 0;/' $T"
+check dxLargerThanChannel couette $C "not smaller than the channel width" "sed -i 's/^dx .*/dx 5e-3;/' $C"
+check dxNotDividing couette $C "whole number of particle layers" "sed -i 's/^dx .*/dx 3e-4;/' $C"
+check tooFewLayers couette $C "at least 4 are needed" "sed -i 's/^dx .*/dx 2e-3;/' $C"
+check periodicTooShort poiseuille $C "shorter than two kernel supports" "sed -i 's/^length .*/length 3e-4;/' $C"
+check vectorSize couette $C "2 components" "sed -i 's/^wallVelocity .*/wallVelocity (1 2 3);/' $C"
+check plateNormalVelocity couette $C "slide along x" "sed -i 's/^wallVelocity .*/wallVelocity (1.25e-4 1e-5);/' $C"
+check zeroBodyForce poiseuille $C "not zero" "sed -i 's/^bodyForce .*/bodyForce (0 0);/' $C"
+check supersonic couette $E "Mach" "sed -i 's/^c0 .*/c0 1e-5;/' $E"
+check gammaRange poiseuille $E "gamma" "sed -i 's/^gamma .*/gamma 0.5;/' $E"
+check unknownEos poiseuille $E "Valid: \(Tait\)" "sed -i 's/^equationOfState .*/equationOfState Murnaghan;/' $E"
+check endTimeZero couette $D "'endTime' must be positive" "sed -i 's/^endTime .*/endTime 0;/' $D"
+check writeAfterEnd couette $D "longer than endTime" "sed -i 's/^writeInterval .*/writeInterval 100;/' $D"
+check fixedStepMissing couette $D "missing required keyword 'deltaT'" "sed -i 's/^adjustTimeStep .*/adjustTimeStep no;/' $D"
+check wrongApplication couette $D "this case is for 'poiseuilleSPH'" "sed -i 's/^application .*/application poiseuilleSPH;/' $D"
+check badSwitch couette $D "adjustTimeStep" "sed -i 's/^adjustTimeStep .*/adjustTimeStep maybe;/' $D"
+check schemeMismatch couette $S "compiled with viscosity Morris; the case asks for 'artificial'" "sed -i 's/^viscosity .*/viscosity artificial;/' $S"
+check kernelMismatch poiseuille $S "compiled with kernel cubicSpline" "sed -i 's/^kernel .*/kernel wendlandC2;/' $S"
+check termNotCompiled couette $S "compiled without densityDiffusion" "echo 'densityDiffusion 0.1;' >> $S"
+check smoothingRange couette $S "smoothingLengthRatio" "sed -i 's/^smoothingLengthRatio .*/smoothingLengthRatio 0.5;/' $S"
+check missingSemicolon couette $T "missing ';' at the end of entry 'nu'" "sed -i 's/^nu .*/nu 1e-6/' $T"
+check unbalancedBrace poiseuille $S "never closed|unexpected" "echo 'artificialViscosity { zeta1 0.1;' >> $S"
+check truncatedFile couette $D "end of file" "head -c \$(( \$(grep -bo '^endTime' $D | cut -d: -f1) + 12 )) $D > tmp && mv tmp $D"
+check missingFile poiseuille $E "cannot|does not exist|No such" "rm $E"
+check binaryGarbage couette $C "$C" "head -c 300 /bin/ls > $C"
+check unknownMacro couette $C "'missingName'" "sed -i 's/^dx .*/dx \$missingName;/' $C"
+
+# Command-line errors.
+out=$("$bin/couetteSPH" -case "$work/doesNotExist" 2>&1); code=$?
+if [ $code -eq 1 ] && echo "$out" | grep -q "does not exist"; then echo "ok   missingCase"; pass=$((pass + 1)); else echo "FAIL missingCase ($code)"; fail=$((fail + 1)); fi
+out=$("$bin/couetteSPH" -foo 2>&1); code=$?
+if [ $code -eq 1 ] && echo "$out" | grep -q "unknown option '-foo'"; then echo "ok   unknownOption"; pass=$((pass + 1)); else echo "FAIL unknownOption ($code)"; fail=$((fail + 1)); fi
+out=$("$bin/poiseuilleSPH" -help 2>&1); code=$?
+if [ $code -eq 0 ] && echo "$out" | grep -q "Usage: poiseuilleSPH"; then echo "ok   help"; pass=$((pass + 1)); else echo "FAIL help ($code)"; fail=$((fail + 1)); fi
+
+echo "$pass passed, $fail failed"
+[ $fail -eq 0 ]
