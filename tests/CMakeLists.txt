@@ -22,6 +22,10 @@ foreach(tutorial couette poiseuille)
              COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/smoke/smokeTutorial.sh ${CMAKE_BINARY_DIR}/bin
                      ${PROJECT_SOURCE_DIR}/tutorials/${tutorial} ${SPH_TEST_WORK}/smoke 0.2)
     set_tests_properties(smoke_${tutorial} PROPERTIES LABELS smoke)
+    add_test(NAME threadsIdentical_${tutorial}
+             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/smoke/threadsIdentical.sh ${CMAKE_BINARY_DIR}/bin
+                     ${PROJECT_SOURCE_DIR}/tutorials/${tutorial} ${SPH_TEST_WORK}/threads 0.5)
+    set_tests_properties(threadsIdentical_${tutorial} PROPERTIES LABELS smoke)
 endforeach()
 
 # Regression: every bad input gives its clear error and exit code 1.
@@ -36,3 +40,6 @@ add_test(NAME validation_couette COMMAND ${PROJECT_SOURCE_DIR}/validation/couett
 add_test(NAME validation_poiseuille COMMAND ${PROJECT_SOURCE_DIR}/validation/poiseuille/Allrun 40)
 set_tests_properties(validation_couette validation_poiseuille PROPERTIES
                      LABELS validation ENVIRONMENT "SPH_BIN=${CMAKE_BINARY_DIR}/bin" TIMEOUT 1500)
+add_test(NAME validation_editedCases COMMAND ${PROJECT_SOURCE_DIR}/validation/editedCases/Allrun)
+set_tests_properties(validation_editedCases PROPERTIES
+                     LABELS validation ENVIRONMENT "SPH_BIN=${CMAKE_BINARY_DIR}/bin" TIMEOUT 900)

@@ -16,7 +16,7 @@ umax5 = 1.25e-3
 times = "1 2 4 8 16"
 plot for [t in times] f5 using ($1 == t+0 ? $3/umax5 : 1/0):($2/L) with points pt 7 ps 0.6 title sprintf("t = %s s", t), \
      for [t in times] f5 using ($1 == t+0 ? $4/umax5 : 1/0):($2/L) with lines lc rgb "black" notitle
-set title sprintf("Steady state (t = 16 s), %d particles across: SPH (points), OpenFOAM (x), analytic (line)", N)
+set title sprintf("Steady state, t = 16 s, %d particles across", N)
 set key bottom center
 plot for [re in "0.5 5 50"] sprintf("%s/Re%sprofiles_N%d.csv", R, re, N) using ($1 == 16 ? $3/(re*1e-6/L) : 1/0):($2/L) with points pt 7 ps 0.7 title sprintf("SPH Re = %s", re), \
      for [re in "0.5 5 50"] sprintf("reference/openfoam/results/profile_Re%s_N%d.csv", re, N) using ($1 == 16 ? $3/(re*1e-6/L) : 1/0):($2/L) every 2 with points pt 2 ps 0.9 lc rgb "gray40" title sprintf("OpenFOAM Re = %s", re), \

@@ -8,6 +8,11 @@
 // reference speed (plate speed for Couette, steady centre-line speed for Poiseuille).
 // A time is 'steady' once the slowest analytic mode is below 1e-3 of the reference speed;
 // steady times are gated by -steadyTolerance, earlier ones by -transientTolerance.
+// 'wallStrain' (steady wall shear rate x t) says how far the particle lattice next to the walls
+// has been sheared: up to about 1/8 the error is the kernel's smoothing error, which falls with
+// resolution; beyond, the quadrature error of the sheared, no longer regular lattice adds a floor
+// that does not (at a fixed h/dx; Quinlan, Basa & Lastiwka 2006, Int. J. Numer. Meth. Eng. 66,
+// 2064). The validation studies check convergence in the first regime and report the second.
 // Exit status: 0 all gates pass, 1 a gate fails, 2 bad input.
 #include "sph/analytic/ChannelFlow.hpp"
 #include "sph/core/FatalError.hpp"
@@ -54,6 +59,12 @@ struct Flow
     double referenceSpeed() const
     {
         return couette ? drive : analytic::poiseuilleCentreSpeed(width, drive, nu);
+    }
+    // Shear rate at the walls in the steady state: the particle rows next to a wall slide past
+    // each other by (rate x t) particle spacings, i.e. the lattice has been sheared by this strain.
+    double wallShearRate() const
+    {
+        return couette ? drive / width : drive * width / (2.0 * nu);
     }
     // Time after which the slowest mode is below 1e-3 of the reference speed.
     double steadyTime() const
@@ -194,13 +205,13 @@ int main(int argc, char** argv)
         const double uRef = flow.referenceSpeed();
         const double tSteady = flow.steadyTime();
         io::CsvWriter errors(caseDir / "postProcessing" / ("channelErrors" + tag + ".csv"),
-                             {"time", "steady", "maxError", "rmsError", "tolerance", "pass"});
+                             {"time", "steady", "maxError", "rmsError", "tolerance", "pass", "wallStrain"});
         io::CsvWriter profiles(caseDir / "postProcessing" / ("channelProfiles" + tag + ".csv"),
                                {"time", "y", "u", "uExact"});
         std::printf("%s flow, reference speed %g m/s, steady from t = %.3g s\n",
                     flow.couette ? "Couette" : "Poiseuille", uRef, tSteady);
-        std::printf("%10s %8s %12s %12s %10s %s\n", "time", "regime", "maxError", "rmsError",
-                    "tolerance", "result");
+        std::printf("%10s %8s %12s %12s %10s %10s %s\n", "time", "regime", "maxError", "rmsError",
+                    "wallStrain", "tolerance", "result");
         bool allPass = true;
         int gated = 0;
         for (const auto& [t, list] : samples)
@@ -223,14 +234,14 @@ int main(int argc, char** argv)
             const bool pass = maxErr <= tol && std::isfinite(maxErr);
             allPass &= pass;
             ++gated;
-            errors.row({t, double(steady), maxErr, rms, tol, double(pass)});
+            errors.row({t, double(steady), maxErr, rms, tol, double(pass), flow.wallShearRate() * t});
             for (const auto& [key, l] : layers)
             {
                 const double y = key * 0.5 * flow.dx;
                 profiles.row({t, y, l.first / l.second, flow.exact(y, t)});
             }
-            std::printf("%10.4g %8s %12.4e %12.4e %10.3g %s\n", t, steady ? "steady" : "start-up",
-                        maxErr, rms, tol, pass ? "pass" : "FAIL");
+            std::printf("%10.4g %8s %12.4e %12.4e %10.3g %10.3g %s\n", t, steady ? "steady" : "start-up",
+                        maxErr, rms, flow.wallShearRate() * t, tol, pass ? "pass" : "FAIL");
         }
         if (gated == 0) throw FatalError("no output time after t = 0 to compare");
         std::printf("%s: %s\n", allPass ? "PASSED" : "FAILED",

@@ -50,6 +50,8 @@ public:
     {
         startClock();
         write();
+        // Write times are k * writeInterval, computed, not accumulated, so that they stay exact.
+        long writeIndex = 1;
         Real nextWrite = control_.writeInterval;
         const Real endTime = control_.endTime;
         const Real eps = 1e-12 * endTime;
@@ -82,7 +84,7 @@ public:
             if (writeNow)
             {
                 write();
-                nextWrite += control_.writeInterval;
+                nextWrite = ++writeIndex * control_.writeInterval;
             }
             if (writeNow || step_ % control_.logInterval == 0) logProgress(dt);
         }
