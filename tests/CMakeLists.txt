@@ -17,14 +17,18 @@ endforeach()
 
 # Smoke: every tutorial for a short physical time (its own dictionaries otherwise unchanged).
 set(SPH_TEST_WORK ${CMAKE_BINARY_DIR}/testRuns)
-foreach(tutorial couette poiseuille)
+# name:physical time of the smoke run
+foreach(entry couette:0.2 poiseuille:0.2 damBreak:0.002)
+    string(REPLACE ":" ";" parts ${entry})
+    list(GET parts 0 tutorial)
+    list(GET parts 1 smokeEnd)
     add_test(NAME smoke_${tutorial}
              COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/smoke/smokeTutorial.sh ${CMAKE_BINARY_DIR}/bin
-                     ${PROJECT_SOURCE_DIR}/tutorials/${tutorial} ${SPH_TEST_WORK}/smoke 0.2)
+                     ${PROJECT_SOURCE_DIR}/tutorials/${tutorial} ${SPH_TEST_WORK}/smoke ${smokeEnd})
     set_tests_properties(smoke_${tutorial} PROPERTIES LABELS smoke)
     add_test(NAME threadsIdentical_${tutorial}
              COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/smoke/threadsIdentical.sh ${CMAKE_BINARY_DIR}/bin
-                     ${PROJECT_SOURCE_DIR}/tutorials/${tutorial} ${SPH_TEST_WORK}/threads 0.5)
+                     ${PROJECT_SOURCE_DIR}/tutorials/${tutorial} ${SPH_TEST_WORK}/threads ${smokeEnd})
     set_tests_properties(threadsIdentical_${tutorial} PROPERTIES LABELS smoke)
 endforeach()
 

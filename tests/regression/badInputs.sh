@@ -66,6 +66,21 @@ check missingFile poiseuille $E "cannot|does not exist|No such" "rm $E"
 check binaryGarbage couette $C "$C" "head -c 300 /bin/ls > $C"
 check unknownMacro couette $C "'missingName'" "sed -i 's/^dx .*/dx \$missingName;/' $C"
 
+# Dam break.
+B=constant/damBreakProperties G=constant/g
+check columnWiderThanTank damBreak $B "does not fit in the tank" "sed -i 's/^columnWidth .*/columnWidth 0.5;/' $B"
+check columnHigherThanTank damBreak $B "higher than the tank" "sed -i 's/^columnHeight .*/columnHeight 0.2286;/' $B"
+check dxLargerThanColumn damBreak $B "fewer than 4 particles across the column" "sed -i 's/^dx .*/dx 0.028575;/' $B"
+check tankNotWhole damBreak $B "tankLength / dx = .* whole number" "sed -i 's/^tankLength .*/tankLength 0.4577;/' $B"
+check gravityUp damBreak $G "gravity must point down" "sed -i 's/^value .*/value (0 9.81);/' $G"
+check freeSurfaceP0 damBreak $E "free surface needs p0 = 0" "sed -i 's/^p0 .*/p0 100;/' $E"
+check damBreakSupersonic damBreak $E "below the front speed" "sed -i 's/^c0 .*/c0 1;/' $E"
+check xsphRange damBreak $S "'xsph' must be in the range" "sed -i 's/^xsph .*/xsph 2;/' $S"
+check stressExponent damBreak $S "n must be a whole number" "sed -i 's/^artificialStress .*/artificialStress { xi 0.3; n 4.5; }/' $S"
+check viscosityMisspelt damBreak $S "unknown keyword 'zeta3'" "sed -i 's/^artificialViscosity .*/artificialViscosity { zeta1 0.1; zeta3 0; }/' $S"
+check ghostsNotInDamBreak damBreak $S "compiled with wallModel boundaryParticles" "sed -i 's/^wallModel .*/wallModel ghostParticles;/' $S"
+check xsphNotInChannel poiseuille $S "compiled without xsph" "echo 'xsph 0.5;' >> $S"
+
 # Command-line errors.
 out=$("$bin/couetteSPH" -case "$work/doesNotExist" 2>&1); code=$?
 if [ $code -eq 1 ] && echo "$out" | grep -q "does not exist"; then echo "ok   missingCase"; pass=$((pass + 1)); else echo "FAIL missingCase ($code)"; fail=$((fail + 1)); fi

@@ -20,8 +20,9 @@ namespace sph
 enum class ParticleType : int
 {
     Fluid = 0,
-    Wall = 1,   // fixed boundary particle (interface or wall layer)
-    Ghost = 2   // mirror image of a fluid particle across a wall
+    Wall = 1,           // fixed boundary particle of a wall layer: density evolves (seed §4.2)
+    Ghost = 2,          // mirror image of a fluid particle across a wall (seed §4.1)
+    WallInterface = 3   // fixed boundary particle on the wall surface: density stays rho0
 };
 
 template <int Dim>

@@ -17,11 +17,13 @@
 #include "sph/particles/ParticleSet.hpp"
 #include "sph/terms/FieldView.hpp"
 #include "sph/terms/PairGeometry.hpp"
+#include "sph/terms/XsphCorrection.hpp"
 
 #include <array>
 #include <cmath>
 #include <cstddef>
 #include <numeric>
+#include <type_traits>
 #include <vector>
 
 namespace sph
@@ -36,6 +38,10 @@ public:
     using Eos = typename Model::Eos;
     using Terms = typename Model::Terms;
     using Boundary = typename Model::Boundary;
+    // Scenes whose Model lists XSPH also store its velocity correction per particle.
+    static constexpr bool hasXsph = Terms::template has<terms::XsphCorrection>();
+    using SceneRates =
+        std::conditional_t<hasXsph, terms::RatesWithXsph<Dim>, terms::Rates<Dim>>;
 
     FluidScene(ParticleSet<Dim> particles, Domain<Dim> domain, Kernel kernel, Eos eos,
                Terms terms, Boundary boundary)
@@ -71,7 +77,7 @@ public:
             {
                 const std::size_t i = sorted[k];
                 if (i >= nReal) continue;  // ghosts receive no rates
-                terms::Rates<Dim> r;
+                SceneRates r;
                 terms::PairGeometry<Dim> g;
                 for (int n = 0; n < nNear; ++n)
                 {
@@ -107,13 +113,25 @@ public:
     // Integrator interface.
     ParticleSet<Dim>& particles() { return particles_; }
     const ParticleSet<Dim>& particles() const { return particles_; }
-    const std::vector<terms::Rates<Dim>>& rates() const { return rates_; }
-    Vec<Dim> positionRate(std::size_t i) const { return particles_.v[i]; }
+    const std::vector<SceneRates>& rates() const { return rates_; }
+    // dr/dt: the velocity, plus the XSPH correction where the Model lists it (seed eq. 22).
+    Vec<Dim> positionRate(std::size_t i) const
+    {
+        if constexpr (hasXsph) return particles_.v[i] + rates_[i].xsph;
+        else return particles_.v[i];
+    }
     bool movesParticle(std::size_t i) const
     {
         return particles_.type[i] == static_cast<int>(ParticleType::Fluid);
     }
-    bool evolvesDensity(std::size_t i) const { return movesParticle(i); }
+    // Fluid and wall-layer particles evolve their density by continuity; interface particles
+    // on the wall surface keep rho0 (seed §4.2).
+    bool evolvesDensity(std::size_t i) const
+    {
+        const int t = particles_.type[i];
+        return t == static_cast<int>(ParticleType::Fluid) ||
+               t == static_cast<int>(ParticleType::Wall);
+    }
     void wrap(Vec<Dim>& x) const { domain_.wrap(x); }
 
     const Domain<Dim>& domain() const { return domain_; }
@@ -138,7 +156,7 @@ private:
     Terms terms_;
     Boundary boundary_;
     CellList<Dim> cells_;
-    std::vector<terms::Rates<Dim>> rates_;
+    std::vector<SceneRates> rates_;
 };
 
 } // namespace sph

@@ -4,9 +4,11 @@
 #pragma once
 
 #include "sph/scene/SchemeCheck.hpp"
+#include "sph/terms/ArtificialStress.hpp"
 #include "sph/terms/ArtificialViscosity.hpp"
 #include "sph/terms/DensityDiffusion.hpp"
 #include "sph/terms/MorrisViscosity.hpp"
+#include "sph/terms/XsphCorrection.hpp"
 
 namespace sph
 {
@@ -38,9 +40,10 @@ void checkModelSchemes(const io::Dictionary& schemes, const std::string& program
         checkTermAbsent(schemes, program, "densityDiffusion");
     if constexpr (!Model::Terms::template has<terms::ArtificialViscosity>())
         checkTermAbsent(schemes, program, "artificialViscosity");
-    // Terms of later models; no channel model lists them yet.
-    for (const char* key : {"artificialStress", "xsph"})
-        checkTermAbsent(schemes, program, key);
+    if constexpr (!Model::Terms::template has<terms::ArtificialStress>())
+        checkTermAbsent(schemes, program, "artificialStress");
+    if constexpr (!Model::Terms::template has<terms::XsphCorrection>())
+        checkTermAbsent(schemes, program, "xsph");
 }
 
 } // namespace sph

@@ -60,6 +60,7 @@ public:
         while (time_ < endTime - eps)
         {
             Real dt = chooseDeltaT();
+            const Real stableDt = dt;  // before shortening to a write time: what the log shows
             const bool byTime = control_.writeControl == io::RunControl::WriteControl::AdjustableRunTime;
             bool writeNow = false;
             // Land exactly on the next write time (and on endTime).
@@ -86,9 +87,10 @@ public:
                 write();
                 nextWrite = ++writeIndex * control_.writeInterval;
             }
-            if (writeNow || step_ % control_.logInterval == 0) logProgress(dt);
+            lastStableDt_ = stableDt;
+            if (writeNow || step_ % control_.logInterval == 0) logProgress(stableDt);
         }
-        if (loggedStep_ != step_) logProgress(lastDt_);
+        if (loggedStep_ != step_) logProgress(lastStableDt_);
         log_ << "End\n" << std::flush;
     }
 
@@ -170,6 +172,7 @@ private:
     long step_ = 0;
     long loggedStep_ = -1;
     Real lastDt_ = 0;
+    Real lastStableDt_ = 0;
     mutable Real maxSpeed_ = 0;
     std::chrono::steady_clock::time_point wallStart_;
     std::clock_t cpuStart_ = 0;

@@ -16,7 +16,7 @@
 #include "sph/scene/ModelCheck.hpp"
 #include "sph/scene/TimeLoop.hpp"
 #include "sph/setups/ChannelFlow.hpp"
-#include "sph/setups/FluidProperties.hpp"
+#include "sph/setups/FluidRunSettings.hpp"
 
 #include <cstdio>
 #include <iostream>
@@ -30,25 +30,16 @@ int runChannelFlow(int argc, char** argv, const std::string& program, ChannelDri
 {
     return runApplication(argc, argv, program, description, [&](const io::ArgList& args) {
         io::CaseFiles files(args.caseDir());
-        const auto control = io::RunControl::read(files.dict("system/controlDict"), program);
-        const auto& schemes = files.dict("system/sphSchemes");
-        checkModelSchemes<Model>(schemes, program);
-        const Real hOverDx = schemes.found("smoothingLengthRatio")
-                                 ? schemes.getInRange("smoothingLengthRatio", 1.0, 3.0)
-                                 : 1.3;
-        const long reorderInterval =
-            schemes.found("reorderInterval")
-                ? static_cast<long>(schemes.getInRange("reorderInterval", 1, 1e9))
-                : 100;
-        const Vec<2> band = schemes.getOrDefault<Vec<2>>("densityBand", Vec<2>(0.5, 1.5));
-        if (!(band[0] > 0 && band[0] < 1 && band[1] > 1))
-            schemes.fatal("densityBand", "densityBand (low high) is relative to rho0 and needs "
-                                         "0 < low < 1 < high");
-
+        const auto settings = FluidRunSettings::read<Model>(files, program);
+        const auto& control = settings.control;
+        const auto& schemes = *settings.schemes;
+        const Real hOverDx = settings.hOverDx;
+        const auto& band = settings.densityBand;
+        const long reorderInterval = settings.reorderInterval;
         using Ghosts = boundary::GhostWalls<2>;
         const bool noSlipGhosts = schemes.found("ghostVelocity") &&
                                   schemes.getWord("ghostVelocity", {"kinematic", "noSlip"}) == "noSlip";
-        const auto fluid = FluidProperties::read(files);
+        const auto& fluid = settings.fluid;
         const auto channel =
             ChannelParameters::read(files.dict("constant/channelProperties"), drive, hOverDx);
         const Real h = hOverDx * channel.dx;

@@ -25,4 +25,12 @@ struct Rates
     Real drhodt = 0.0;                  // density rate
 };
 
+// Rates of a scene whose Model lists the XSPH correction: also the smoothed velocity
+// correction of dr/dt (seed eq. 22). Only such scenes store it (16 bytes a particle in 2D).
+template <int Dim>
+struct RatesWithXsph : Rates<Dim>
+{
+    Vec<Dim> xsph = Vec<Dim>::Zero();   // epsilon sum_j 2 m_j (v_j - v_i) / (rho_i + rho_j) W_ij
+};
+
 } // namespace sph::terms

@@ -18,6 +18,7 @@ struct TermContext
     Real nu = 0;                // kinematic viscosity
     Real c0 = 0;                // reference sound speed
     Vec<Dim> bodyForce = Vec<Dim>::Zero();
+    Real kernelAtSpacing = 0;   // W(dx, h), for the artificial stress' phi_ij
     const io::Dictionary* schemes = nullptr;  // system/sphSchemes
 };
 

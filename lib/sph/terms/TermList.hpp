@@ -58,9 +58,9 @@ public:
     template <class T>
     static constexpr bool has() { return (std::is_same_v<T, Terms> || ...); }
 
-    template <int Dim>
+    template <int Dim, class R>
     void pair(const FieldView<Dim>& f, std::size_t i, std::size_t j, const PairGeometry<Dim>& g,
-              Rates<Dim>& rates) const
+              R& rates) const
     {
         std::apply(
             [&](const auto&... term) {
@@ -69,8 +69,8 @@ public:
             terms_);
     }
 
-    template <int Dim>
-    void particle(std::size_t i, Rates<Dim>& rates) const
+    template <class R>
+    void particle(std::size_t i, R& rates) const
     {
         std::apply([&](const auto&... term) { (particleOne(term, i, rates), ...); }, terms_);
     }
@@ -89,15 +89,15 @@ public:
     }
 
 private:
-    template <class T, int Dim>
+    template <class T, int Dim, class R>
     static void pairOne(const T& term, const FieldView<Dim>& f, std::size_t i, std::size_t j,
-                        const PairGeometry<Dim>& g, Rates<Dim>& rates)
+                        const PairGeometry<Dim>& g, R& rates)
     {
         if constexpr (detail::HasPair<T>::value) term.pair(f, i, j, g, rates);
     }
 
-    template <class T, int Dim>
-    static void particleOne(const T& term, std::size_t i, Rates<Dim>& rates)
+    template <class T, class R>
+    static void particleOne(const T& term, std::size_t i, R& rates)
     {
         if constexpr (detail::HasParticle<T>::value) term.particle(i, rates);
     }

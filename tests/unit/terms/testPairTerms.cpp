@@ -5,6 +5,7 @@
 
 #include "sph/kernels/CubicSpline.hpp"
 #include "sph/particles/ParticleSet.hpp"
+#include "sph/terms/ArtificialStress.hpp"
 #include "sph/terms/ArtificialViscosity.hpp"
 #include "sph/terms/BodyForce.hpp"
 #include "sph/terms/DensityDiffusion.hpp"
@@ -12,6 +13,7 @@
 #include "sph/terms/MorrisViscosity.hpp"
 #include "sph/terms/PressureGradient.hpp"
 #include "sph/terms/TermList.hpp"
+#include "sph/terms/XsphCorrection.hpp"
 
 using namespace sph;
 using namespace sph::terms;
@@ -150,4 +152,42 @@ BOOST_AUTO_TEST_CASE(densityDiffusionMovesDensityFromDenseToLightAndConservesMas
     const auto& ps = c.ps;
     const double vi = ps.m[0] / ps.rho[0], vj = ps.m[1] / ps.rho[1];
     BOOST_TEST(std::abs(vi * ri.drhodt + vj * rj.drhodt) < 1e-14 * std::abs(vi * ri.drhodt));
+}
+
+BOOST_AUTO_TEST_CASE(artificialStressRepelsParticlesInTensionOnly)
+{
+    // Seed eqs. (18), (19), (21) with Monaghan's |p|: two particles at negative pressure closer
+    // than dx0 are pushed apart (the sign the seed's print gets wrong); at positive pressure the
+    // term is zero.
+    const double dx0 = 1.0;
+    TwoParticles tension(Vec<2>(0.8, 0.0), Vec<2>::Zero(), Vec<2>::Zero(), -50.0, -20.0);
+    ArtificialStress as(0.3, 4, tension.W.value(dx0));
+    auto [ri, rj] = tension.apply(as);
+    const Vec<2> rij = tension.ps.x[0] - tension.ps.x[1];
+    BOOST_TEST(ri.dvdt.dot(rij) > 0.0);
+    BOOST_TEST((tension.ps.m[0] * ri.dvdt + tension.ps.m[1] * rj.dvdt).norm() < 1e-15);
+    // Value: R_ij = xi (|p_i|/rho_i^2 + |p_j|/rho_j^2), phi = W(r)/W(dx0).
+    const auto g = tension.geometry(0, 1);
+    const double R = 0.3 * (50.0 / (1000.0 * 1000.0) + 20.0 / (1002.0 * 1002.0));
+    const double phi = g.W / tension.W.value(dx0);
+    BOOST_TEST((ri.dvdt + tension.ps.m[1] * R * std::pow(phi, 4) * g.gradW).norm() < 1e-18);
+    TwoParticles compressed(Vec<2>(0.8, 0.0), Vec<2>::Zero(), Vec<2>::Zero(), 50.0, 20.0);
+    auto [ci, cj] = compressed.apply(as);
+    BOOST_TEST(ci.dvdt.norm() == 0.0);
+}
+
+BOOST_AUTO_TEST_CASE(xsphMovesPositionTowardsNeighbourVelocity)
+{
+    // Seed eq. (22): the correction is epsilon sum_j 2 m_j (v_j - v_i)/(rho_i + rho_j) W_ij and
+    // leaves the acceleration alone.
+    TwoParticles c(Vec<2>(1.0, 0.4), Vec<2>(1.0, 0.0), Vec<2>(0.0, 1.0), 0, 0);
+    XsphCorrection xsph(0.5);
+    FieldView<2> f(c.ps);
+    RatesWithXsph<2> r;
+    xsph.pair(f, 0, 1, c.geometry(0, 1), r);
+    const Vec<2> expected =
+        0.5 * 2 * c.ps.m[1] / (1000.0 + 1002.0) * c.W.value(c.geometry(0, 1).r) * (c.ps.v[1] - c.ps.v[0]);
+    BOOST_TEST((r.xsph - expected).norm() < 1e-18);
+    BOOST_TEST(r.xsph.dot(c.ps.v[1] - c.ps.v[0]) > 0.0);
+    BOOST_TEST(r.dvdt.norm() == 0.0);
 }

@@ -1,0 +1,16 @@
+// damBreakSPH: collapse of a water column in a tank (seed paper §5; Martin & Moyce 1952;
+// Koshizuka & Oka 1996): free surface, boundary-particle walls, artificial viscosity, artificial
+// stress and XSPH.
+#include "DamBreakModel.hpp"
+
+#include "sph/setups/RunDamBreak.hpp"
+
+int main(int argc, char** argv)
+{
+    return sph::setups::runDamBreak<DamBreakModel>(
+        argc, argv, "damBreakSPH",
+        "Collapse of a water column in a tank (weakly-compressible SPH with a free surface,\n"
+        "boundary-particle walls, artificial viscosity, artificial stress, XSPH). Reads\n"
+        "system/controlDict, system/sphSchemes, constant/transportProperties,\n"
+        "constant/equationOfState, constant/damBreakProperties, constant/g.");
+}

@@ -1,0 +1,60 @@
+// DamBreakMonitor: the dam-break measurements of Martin & Moyce (1952), written every call to
+// <case>/postProcessing/damBreak.csv:
+//   front z     leading edge on the floor: the largest x of a fluid particle less than 3 dx
+//               above the floor, plus dx/2 (particle centres sit dx/2 inside the fluid);
+//   column h    residual column height on the left wall: the largest y of a fluid particle less
+//               than 3 dx from the wall, plus dx/2;
+// both dimensional and as Z = z/a, H = h/a, T = t sqrt(2 g / a) (a = column width), and the total
+// mass, kinetic, potential (about y = 0) and total energy, and the number of fluid particles
+// behind a wall (must stay 0).
+#pragma once
+
+#include "sph/io/CsvWriter.hpp"
+#include "sph/particles/ParticleSet.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <limits>
+
+namespace sph::functionObjects
+{
+
+class DamBreakMonitor
+{
+public:
+    DamBreakMonitor(const std::filesystem::path& caseDir, Real columnWidth, Real dx, Real g)
+        : csv_(caseDir / "postProcessing" / "damBreak.csv",
+               {"time", "T", "front", "Z", "columnHeight", "H", "mass", "kineticEnergy",
+                "potentialEnergy", "totalEnergy", "particlesBehindWalls"}),
+          a_(columnWidth), dx_(dx), g_(g)
+    {
+    }
+
+    template <class CrossedWall>
+    void write(const ParticleSet<2>& ps, Real time, CrossedWall&& crossed)
+    {
+        Real front = 0, height = 0, mass = 0, ke = 0, pe = 0;
+        long behind = 0;
+        for (std::size_t i = 0; i < ps.realCount(); ++i)
+        {
+            if (ps.type[i] != static_cast<int>(ParticleType::Fluid)) continue;
+            const auto& x = ps.x[i];
+            if (x[1] < 3 * dx_) front = std::max(front, x[0] + 0.5 * dx_);
+            if (x[0] < 3 * dx_) height = std::max(height, x[1] + 0.5 * dx_);
+            mass += ps.m[i];
+            ke += 0.5 * ps.m[i] * ps.v[i].squaredNorm();
+            pe += ps.m[i] * g_ * x[1];
+            behind += crossed(x) ? 1 : 0;
+        }
+        const Real T = time * std::sqrt(2 * g_ / a_);
+        csv_.row({time, T, front, front / a_, height, height / a_, mass, ke, pe, ke + pe,
+                  double(behind)});
+    }
+
+private:
+    io::CsvWriter csv_;
+    Real a_, dx_, g_;
+};
+
+} // namespace sph::functionObjects

@@ -1,0 +1,51 @@
+// FluidRunSettings: what every fluid application reads the same way: system/controlDict,
+// system/sphSchemes (checked against the Model; smoothingLengthRatio, reorderInterval,
+// densityBand) and the fluid's properties.
+//
+// Usage (system/sphSchemes, besides the scheme words):
+//   smoothingLengthRatio 1.3;      // h / dx, [1, 3]
+//   reorderInterval      100;      // steps between re-sorting particles by cell
+//   densityBand          (0.5 1.5);// blow-up guard: allowed rho / rho0
+#pragma once
+
+#include "sph/io/CaseFiles.hpp"
+#include "sph/io/RunControl.hpp"
+#include "sph/scene/ModelCheck.hpp"
+#include "sph/setups/FluidProperties.hpp"
+
+#include <string>
+
+namespace sph::setups
+{
+
+struct FluidRunSettings
+{
+    io::RunControl control;
+    const io::Dictionary* schemes = nullptr;
+    Real hOverDx = 1.3;
+    long reorderInterval = 100;
+    Vec<2> densityBand = Vec<2>(0.5, 1.5);
+    FluidProperties fluid;
+
+    template <class Model>
+    static FluidRunSettings read(io::CaseFiles& files, const std::string& program)
+    {
+        FluidRunSettings s;
+        s.control = io::RunControl::read(files.dict("system/controlDict"), program);
+        const auto& schemes = files.dict("system/sphSchemes");
+        s.schemes = &schemes;
+        checkModelSchemes<Model>(schemes, program);
+        if (schemes.found("smoothingLengthRatio"))
+            s.hOverDx = schemes.getInRange("smoothingLengthRatio", 1.0, 3.0);
+        if (schemes.found("reorderInterval"))
+            s.reorderInterval = static_cast<long>(schemes.getInRange("reorderInterval", 1, 1e9));
+        s.densityBand = schemes.getOrDefault<Vec<2>>("densityBand", s.densityBand);
+        if (!(s.densityBand[0] > 0 && s.densityBand[0] < 1 && s.densityBand[1] > 1))
+            schemes.fatal("densityBand", "densityBand (low high) is relative to rho0 and needs "
+                                         "0 < low < 1 < high");
+        s.fluid = FluidProperties::read(files);
+        return s;
+    }
+};
+
+} // namespace sph::setups

@@ -1,0 +1,84 @@
+// ArtificialStress: Monaghan's (2000) artificial pressure against the tensile instability of a
+// fluid, seed paper eqs. (14), (18), (19), (21):
+//   (dv_i/dt)_AS = - sum_j m_j R_ij phi_ij^n grad_i W_ij,   phi_ij = W(r_ij) / W(dx0),
+//   R_ij = R_i + R_j,   R_i = xi |p_i| / rho_i^2 where p_i < 0, else 0.
+// The seed prints R_i = xi p_i / rho_i^2, which for p_i < 0 would be negative, i.e. attractive;
+// Monaghan (2000, J. Comput. Phys. 159, 290) uses |p_i|, a repulsion between particles that
+// grows as they clump (PHYSICS-NOTES). Tested: two particles in tension are pushed apart.
+//
+// Usage (system/sphSchemes):  artificialStress { xi 0.3; n 4; }    // or: off
+#pragma once
+
+#include "sph/terms/FieldView.hpp"
+#include "sph/terms/PairGeometry.hpp"
+#include "sph/terms/TermContext.hpp"
+
+#include <cmath>
+
+namespace sph::terms
+{
+
+class ArtificialStress
+{
+public:
+    static constexpr const char* name = "artificialStress";
+    static constexpr bool needsW = true;
+
+    // 'kernelAtSpacing' = W(dx0, h).
+    ArtificialStress(Real xi, int n, Real kernelAtSpacing)
+        : xi_(xi), n_(n), invW0_(1.0 / kernelAtSpacing)
+    {
+    }
+
+    // Needs W(dx0): the caller passes the kernel's value at the initial spacing.
+    template <int Dim>
+    static ArtificialStress fromCase(const TermContext<Dim>& c)
+    {
+        Real xi = 0;
+        int n = 4;
+        if (c.schemes && c.schemes->found("artificialStress"))
+        {
+            if (c.schemes->isDict("artificialStress"))
+            {
+                const auto& d = c.schemes->subDict("artificialStress");
+                d.allowKeys({"xi", "n"});
+                xi = d.found("xi") ? d.getInRange("xi", 0.0, 10.0) : 0.3;
+                if (d.found("n"))
+                {
+                    const double nValue = d.getInRange("n", 1, 16);
+                    if (nValue != std::floor(nValue)) d.fatal("n", "n must be a whole number");
+                    n = static_cast<int>(nValue);
+                }
+            }
+            else
+            {
+                c.schemes->getWord("artificialStress", {"off"});
+            }
+        }
+        return ArtificialStress(xi, n, c.kernelAtSpacing);
+    }
+
+    template <int Dim>
+    void pair(const FieldView<Dim>& f, std::size_t i, std::size_t j, const PairGeometry<Dim>& g,
+              Rates<Dim>& rates) const
+    {
+        if (xi_ == 0.0) return;
+        const Real Rij = factor(f.p[i], f.rho[i]) + factor(f.p[j], f.rho[j]);
+        if (Rij == 0.0) return;
+        const Real phi = g.W * invW0_;
+        Real phiN = phi;
+        for (int k = 1; k < n_; ++k) phiN *= phi;
+        rates.dvdt -= (f.m[j] * Rij * phiN) * g.gradW;
+    }
+
+    bool active() const { return xi_ > 0; }
+
+private:
+    Real factor(Real p, Real rho) const { return p < 0.0 ? xi_ * (-p) / (rho * rho) : 0.0; }
+
+    Real xi_;
+    int n_;
+    Real invW0_;
+};
+
+} // namespace sph::terms
