@@ -19,6 +19,7 @@
 #include "sph/terms/PairGeometry.hpp"
 #include "sph/terms/XsphCorrection.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstddef>
@@ -142,11 +143,20 @@ public:
     Boundary& boundary() { return boundary_; }
 
 private:
+    // Pressure from density. A wall particle can push but never pull: its pressure is not
+    // allowed below p0. Otherwise a wall layer that fluid drains away from (density below rho0 by
+    // continuity) attracts the fluid and a film stays glued to the wall (seen in the dam break;
+    // DualSPHysics bounds its boundary density below by rho0 for the same reason).
     void updatePressure()
     {
         const std::size_t n = particles_.realCount();
+        const int wall = static_cast<int>(ParticleType::Wall);
 #pragma omp parallel for schedule(static)
-        for (std::size_t i = 0; i < n; ++i) particles_.p[i] = eos_.pressure(particles_.rho[i]);
+        for (std::size_t i = 0; i < n; ++i)
+        {
+            const Real p = eos_.pressure(particles_.rho[i]);
+            particles_.p[i] = particles_.type[i] == wall ? std::max(p, eos_.p0()) : p;
+        }
     }
 
     ParticleSet<Dim> particles_;
