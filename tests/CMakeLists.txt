@@ -18,7 +18,7 @@ endforeach()
 # Smoke: every tutorial for a short physical time (its own dictionaries otherwise unchanged).
 set(SPH_TEST_WORK ${CMAKE_BINARY_DIR}/testRuns)
 # name:physical time of the smoke run
-foreach(entry couette:0.2 poiseuille:0.2 damBreak:0.002)
+foreach(entry couette:0.2 poiseuille:0.2 damBreak:0.002 damBreakClosedTank:0.005)
     string(REPLACE ":" ";" parts ${entry})
     list(GET parts 0 tutorial)
     list(GET parts 1 smokeEnd)
