@@ -41,7 +41,7 @@ check wrongType couette $T "expected a number, found .abc." "sed -i 's/^nu .*/nu
 check negativeViscosity couette $T "'nu' must be positive" "sed -i 's/^nu .*/nu -1e-6;/' $T"
 check zeroDensity poiseuille $T "'rho0' must be positive" "sed -i 's/^rho0 .*/rho0 0;/' $T"
 check dxLargerThanChannel couette $C "not smaller than the channel width" "sed -i 's/^dx .*/dx 5e-3;/' $C"
-check dxNotDividing couette $C "whole number of particle layers" "sed -i 's/^dx .*/dx 3e-4;/' $C"
+check dxNotDividing couette $C "whole number of particle spacings" "sed -i 's/^dx .*/dx 3e-4;/' $C"
 check tooFewLayers couette $C "at least 4 are needed" "sed -i 's/^dx .*/dx 2e-3;/' $C"
 check periodicTooShort poiseuille $C "shorter than two kernel supports" "sed -i 's/^length .*/length 3e-4;/' $C"
 check vectorSize couette $C "2 components" "sed -i 's/^wallVelocity .*/wallVelocity (1 2 3);/' $C"

@@ -19,6 +19,15 @@ struct Domain
     Vec<Dim> upper = Vec<Dim>::Zero();
     std::array<bool, Dim> periodic{};
 
+    static Domain box(const Vec<Dim>& lo, const Vec<Dim>& hi, std::array<bool, Dim> periodicAxes)
+    {
+        Domain d;
+        d.lower = lo;
+        d.upper = hi;
+        d.periodic = periodicAxes;
+        return d;
+    }
+
     Real length(int axis) const { return upper[axis] - lower[axis]; }
 
     // r_i - r_j with the minimum image along periodic axes.

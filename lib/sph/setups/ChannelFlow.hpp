@@ -16,6 +16,7 @@
 #include "sph/io/Dictionary.hpp"
 #include "sph/neighbour/Domain.hpp"
 #include "sph/particles/ParticleSet.hpp"
+#include "sph/setups/WholeMultiple.hpp"
 
 #include <cmath>
 #include <string>
@@ -48,8 +49,8 @@ struct ChannelParameters
         if (c.dx >= c.width)
             d.fatal("dx", "dx = " + str(c.dx) + " is not smaller than the channel width = " +
                               str(c.width));
-        c.layersAcross = wholeCount(d, "width", c.width, c.dx);
-        c.layersAlong = wholeCount(d, "length", c.length, c.dx);
+        c.layersAcross = wholeMultiple(d, "dx", "width", c.width, c.dx);
+        c.layersAlong = wholeMultiple(d, "dx", "length", c.length, c.dx);
         if (c.layersAcross < 4)
             d.fatal("dx", "only " + std::to_string(c.layersAcross) +
                               " particle layers across the channel; at least 4 are needed");
@@ -90,14 +91,7 @@ struct ChannelParameters
         return ps;
     }
 
-    Domain<2> domain() const
-    {
-        Domain<2> d;
-        d.lower = Vec<2>(0, 0);
-        d.upper = Vec<2>(length, width);
-        d.periodic = {true, false};
-        return d;
-    }
+    Domain<2> domain() const { return Domain<2>::box(Vec<2>(0, 0), Vec<2>(length, width), {true, false}); }
 
     boundary::GhostWalls<2> walls(boundary::GhostWalls<2>::GhostVelocity kind) const
     {
@@ -105,16 +99,6 @@ struct ChannelParameters
             {{1, 0.0, +1, Vec<2>::Zero()}, {1, width, -1, wallVelocity}}, kind);
     }
 
-private:
-    static int wholeCount(const io::Dictionary& d, const std::string& key, Real size, Real dx)
-    {
-        const double n = size / dx;
-        const double rounded = std::round(n);
-        if (std::abs(n - rounded) > 1e-6 * rounded)
-            d.fatal("dx", key + " / dx = " + str(n) + " must be a whole number of particle "
-                                                      "layers");
-        return static_cast<int>(rounded);
-    }
 };
 
 } // namespace sph::setups

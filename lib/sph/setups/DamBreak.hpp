@@ -21,6 +21,7 @@
 #include "sph/io/Dictionary.hpp"
 #include "sph/neighbour/Domain.hpp"
 #include "sph/particles/ParticleSet.hpp"
+#include "sph/setups/WholeMultiple.hpp"
 
 #include <cmath>
 #include <string>
@@ -54,7 +55,7 @@ struct DamBreakParameters
             d.fatal("dx", "dx = " + str(p.dx) + " leaves fewer than 4 particles across the column (" +
                               str(p.columnWidth) + " x " + str(p.columnHeight) + ")");
         for (const char* key : {"columnWidth", "columnHeight", "tankLength", "tankHeight"})
-            wholeCount(d, key, d.get<double>(key), p.dx);
+            wholeMultiple(d, key, key, d.get<double>(key), p.dx);
         g.allowKeys({"value", "dimensions"});
         p.gravity = g.get<Vec<2>>("value");
         if (!p.gravity.allFinite() || p.gravity[1] >= 0.0 || p.gravity[0] != 0.0)
@@ -102,11 +103,7 @@ struct DamBreakParameters
 
     Domain<2> domain() const
     {
-        Domain<2> d;
-        d.lower = Vec<2>(0, 0);
-        d.upper = Vec<2>(tankLength, tankHeight);
-        d.periodic = {false, false};
-        return d;
+        return Domain<2>::box(Vec<2>(0, 0), Vec<2>(tankLength, tankHeight), {false, false});
     }
 
     boundary::BoundaryParticles<2> walls() const
@@ -116,13 +113,6 @@ struct DamBreakParameters
                                                {1, 0.0, +1, Vec<2>::Zero()}});
     }
 
-private:
-    static void wholeCount(const io::Dictionary& d, const std::string& key, Real size, Real dx)
-    {
-        const double n = size / dx, rounded = std::round(n);
-        if (std::abs(n - rounded) > 1e-6 * rounded)
-            d.fatal(key, key + " / dx = " + str(n) + " must be a whole number of particle spacings");
-    }
 };
 
 } // namespace sph::setups
