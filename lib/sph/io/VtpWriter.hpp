@@ -1,7 +1,8 @@
 // VtpWriter: ParaView output. One VTK PolyData file (.vtp, XML, written through VTK) per write
 // time under <case>/VTK/, and a collection <case>/<caseName>.pvd listing them with their times,
 // so ParaView opens the whole run with one click. Point arrays: U (3 components, z = 0 in 2D),
-// p, rho, m, type (0 fluid, 1 wall-layer boundary particle, 3 interface boundary particle), id, plus any extra scalar arrays a scene adds.
+// p, rho, m, type (0 fluid, 1 wall-layer boundary particle, 3 interface boundary particle),
+// id, plus any extra scalar arrays a scene adds.
 // Ghost particles are not written.
 //
 // Every file is written to a temporary name and renamed into place, so an interrupted run
