@@ -47,3 +47,6 @@ set_tests_properties(validation_couette validation_poiseuille PROPERTIES
 add_test(NAME validation_editedCases COMMAND ${PROJECT_SOURCE_DIR}/validation/editedCases/Allrun)
 set_tests_properties(validation_editedCases PROPERTIES
                      LABELS validation ENVIRONMENT "SPH_BIN=${CMAKE_BINARY_DIR}/bin" TIMEOUT 900)
+add_test(NAME validation_damBreak COMMAND ${PROJECT_SOURCE_DIR}/validation/damBreak/Allrun 50)
+set_tests_properties(validation_damBreak PROPERTIES
+                     LABELS validation ENVIRONMENT "SPH_BIN=${CMAKE_BINARY_DIR}/bin" TIMEOUT 1500)
