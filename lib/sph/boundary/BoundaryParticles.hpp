@@ -32,12 +32,7 @@ public:
     void update(ParticleSet<Dim>&, Real) const {}
 
     // True if x lies behind any wall surface.
-    bool crossed(const Vec<Dim>& x) const
-    {
-        for (const auto& s : surfaces_)
-            if (s.fluidSide * (x[s.axis] - s.position) < 0) return true;
-        return false;
-    }
+    bool crossed(const Vec<Dim>& x) const { return behindAnyWall(surfaces_, x); }
 
     const std::vector<PlaneWall<Dim>>& surfaces() const { return surfaces_; }
 

@@ -42,6 +42,15 @@ struct PlaneWall
     Vec<Dim> velocity;   // rigid wall velocity (tangential for a sliding plate)
 };
 
+// True if x lies behind (outside) any of the planes: the wall-crossing test of every wall model.
+template <int Dim>
+bool behindAnyWall(const std::vector<PlaneWall<Dim>>& walls, const Vec<Dim>& x)
+{
+    for (const auto& wall : walls)
+        if (wall.fluidSide * (x[wall.axis] - wall.position) < 0) return true;
+    return false;
+}
+
 template <int Dim>
 class GhostWalls
 {
@@ -110,12 +119,7 @@ public:
     }
 
     // True if x lies behind (outside) any wall.
-    bool crossed(const Vec<Dim>& x) const
-    {
-        for (const auto& wall : walls_)
-            if (wall.fluidSide * (x[wall.axis] - wall.position) < 0) return true;
-        return false;
-    }
+    bool crossed(const Vec<Dim>& x) const { return behindAnyWall(walls_, x); }
 
 private:
     std::vector<PlaneWall<Dim>> walls_;

@@ -11,7 +11,14 @@
 #include "sph/io/CaseFiles.hpp"
 #include "sph/io/RunControl.hpp"
 #include "sph/scene/ModelCheck.hpp"
+#include "sph/functionObjects/FluidMonitor.hpp"
+#include "sph/io/VtpWriter.hpp"
+#include "sph/scene/TimeLoop.hpp"
 #include "sph/setups/FluidProperties.hpp"
+
+#include <cstdio>
+#include <functional>
+#include <iostream>
 
 #include <string>
 
@@ -47,5 +54,28 @@ struct FluidRunSettings
         return s;
     }
 };
+
+// Run a built fluid scene to endTime as every fluid application does: .vtp/.pvd output, the
+// fluid monitor every step, the blow-up guard, re-sorting by cell every reorderInterval steps;
+// 'extraMonitor' (may be empty) is called after each step with the time.
+template <class Model, class Scene>
+void runFluidScene(Scene& scene, const FluidRunSettings& settings, io::CaseFiles& files,
+                   const TimeStepLimits& limits, const std::function<void(Real)>& extraMonitor)
+{
+    io::VtpWriter writer(files.dir(), files.name());
+    functionObjects::FluidMonitor<2> monitor(files.dir());
+    BlowUpGuard<2> guard(settings.densityBand[0] * settings.fluid.rho0,
+                         settings.densityBand[1] * settings.fluid.rho0);
+    TimeLoop<Scene, typename Model::Integrator> loop(scene, settings.control, limits, guard,
+                                                     writer, files.dir(), std::cout);
+    loop.afterStep = [&](Real t, long step, Real dt) {
+        monitor.write(scene.particles(), t, step, dt);
+        if (extraMonitor) extraMonitor(t);
+        if (step % settings.reorderInterval == 0) scene.sortByCell();
+    };
+    loop.run();
+    std::printf("Wrote %zu time(s) to %s.pvd\n", writer.written().size(),
+                (files.dir() / files.name()).string().c_str());
+}
 
 } // namespace sph::setups

@@ -7,14 +7,10 @@
 #pragma once
 
 #include "sph/core/Format.hpp"
-#include "sph/functionObjects/FluidMonitor.hpp"
 #include "sph/io/CaseFiles.hpp"
-#include "sph/io/RunControl.hpp"
-#include "sph/io/VtpWriter.hpp"
 #include "sph/scene/Application.hpp"
 #include "sph/scene/FluidScene.hpp"
 #include "sph/scene/ModelCheck.hpp"
-#include "sph/scene/TimeLoop.hpp"
 #include "sph/setups/ChannelFlow.hpp"
 #include "sph/setups/FluidRunSettings.hpp"
 
@@ -34,8 +30,6 @@ int runChannelFlow(int argc, char** argv, const std::string& program, ChannelDri
         const auto& control = settings.control;
         const auto& schemes = *settings.schemes;
         const Real hOverDx = settings.hOverDx;
-        const auto& band = settings.densityBand;
-        const long reorderInterval = settings.reorderInterval;
         using Ghosts = boundary::GhostWalls<2>;
         const bool noSlipGhosts = schemes.found("ghostVelocity") &&
                                   schemes.getWord("ghostVelocity", {"kinematic", "noSlip"}) == "noSlip";
@@ -93,18 +87,7 @@ int runChannelFlow(int argc, char** argv, const std::string& program, ChannelDri
             std::printf("Warning : the fixed deltaT %g is above the stability limit %g\n",
                         control.deltaT, limits.stable(uRef));
 
-        io::VtpWriter writer(files.dir(), files.name());
-        functionObjects::FluidMonitor<2> monitor(files.dir());
-        BlowUpGuard<2> guard(band[0] * fluid.rho0, band[1] * fluid.rho0);
-        TimeLoop<FluidScene<Model>, typename Model::Integrator> loop(
-            scene, control, limits, guard, writer, files.dir(), std::cout);
-        loop.afterStep = [&](Real t, long step, Real dt) {
-            monitor.write(scene.particles(), t, step, dt);
-            if (step % reorderInterval == 0) scene.sortByCell();
-        };
-        loop.run();
-        std::printf("Wrote %zu time(s) to %s.pvd\n", writer.written().size(),
-                    (files.dir() / files.name()).string().c_str());
+        runFluidScene<Model>(scene, settings, files, limits, {});
     });
 }
 

@@ -8,11 +8,8 @@
 #pragma once
 
 #include "sph/functionObjects/DamBreakMonitor.hpp"
-#include "sph/functionObjects/FluidMonitor.hpp"
-#include "sph/io/VtpWriter.hpp"
 #include "sph/scene/Application.hpp"
 #include "sph/scene/FluidScene.hpp"
-#include "sph/scene/TimeLoop.hpp"
 #include "sph/setups/DamBreak.hpp"
 #include "sph/setups/FluidRunSettings.hpp"
 
@@ -83,23 +80,11 @@ int runDamBreak(int argc, char** argv, const std::string& program, const std::st
         if (mach > 0.1)
             std::printf("Warning : Mach %g > 0.1: raise c0 in constant/equationOfState\n", mach);
 
-        io::VtpWriter writer(files.dir(), files.name());
-        functionObjects::FluidMonitor<2> monitor(files.dir());
         functionObjects::DamBreakMonitor damBreak(files.dir(), tank.columnWidth, dx, g);
         const auto crossed = [&](const Vec<2>& x) { return scene.boundary().crossed(x); };
         damBreak.write(scene.particles(), 0.0, crossed);
-        BlowUpGuard<2> guard(settings.densityBand[0] * fluid.rho0,
-                             settings.densityBand[1] * fluid.rho0);
-        TimeLoop<FluidScene<Model>, typename Model::Integrator> loop(
-            scene, settings.control, limits, guard, writer, files.dir(), std::cout);
-        loop.afterStep = [&](Real t, long step, Real dt) {
-            monitor.write(scene.particles(), t, step, dt);
-            damBreak.write(scene.particles(), t, crossed);
-            if (step % settings.reorderInterval == 0) scene.sortByCell();
-        };
-        loop.run();
-        std::printf("Wrote %zu time(s) to %s.pvd\n", writer.written().size(),
-                    (files.dir() / files.name()).string().c_str());
+        runFluidScene<Model>(scene, settings, files, limits,
+                             [&](Real t) { damBreak.write(scene.particles(), t, crossed); });
     });
 }
 
