@@ -31,6 +31,9 @@ public:
 
     // Called after every step (monitors, controllers) with time, step and dt.
     std::function<void(Real, long, Real)> afterStep;
+    // Asked after every step (after afterStep): a non-empty answer ends the run there, with the
+    // answer as the reason in the log (steady state reached, ...). Empty by default.
+    std::function<std::string()> stopRequested;
     // Extra arrays for each .vtp (stress, ...); empty by default.
     std::function<std::vector<io::PointArray>()> extraArrays;
 
@@ -82,6 +85,8 @@ public:
 
             if (afterStep) afterStep(time_, step_, dt);
             if (!byTime && step_ % static_cast<long>(control_.writeInterval) == 0) writeNow = true;
+            const std::string stopReason = stopRequested ? stopRequested() : std::string();
+            if (!stopReason.empty() && !writeNow) writeNow = true;  // the final state is written
             if (writeNow)
             {
                 write();
@@ -89,6 +94,11 @@ public:
             }
             lastStableDt_ = stableDt;
             if (writeNow || step_ % control_.logInterval == 0) logProgress(stableDt);
+            if (!stopReason.empty())
+            {
+                log_ << "Stopping at time " << time_ << " before endTime: " << stopReason << "\n";
+                break;
+            }
         }
         if (loggedStep_ != step_) logProgress(lastStableDt_);
         log_ << "End\n" << std::flush;
