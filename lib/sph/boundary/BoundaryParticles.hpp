@@ -5,7 +5,8 @@
 // pushes the fluid back. All have zero velocity (static walls): the viscous term sees a no-slip
 // wall. They take part in every sum as ordinary neighbours; nothing is regenerated per step.
 // The particles themselves are made by the scene's generator (e.g. setups/DamBreak); this class
-// only knows where the wall surfaces are, to tell when a fluid particle has crossed one.
+// only knows where the wall surfaces are, to tell when a fluid particle has crossed one: planes,
+// and for curved walls (the periodic hill) a test 'behindCurve' given by the scene.
 //
 // Usage (system/sphSchemes):  wallModel boundaryParticles;
 #pragma once
@@ -13,6 +14,7 @@
 #include "sph/boundary/GhostWalls.hpp"
 #include "sph/particles/ParticleSet.hpp"
 
+#include <functional>
 #include <vector>
 
 namespace sph::boundary
@@ -26,18 +28,39 @@ public:
 
     BoundaryParticles() = default;
     // 'surfaces': the wall surfaces as planes with the fluid on their 'fluidSide'.
-    explicit BoundaryParticles(std::vector<PlaneWall<Dim>> surfaces) : surfaces_(std::move(surfaces)) {}
+    explicit BoundaryParticles(std::vector<PlaneWall<Dim>> surfaces,
+                               std::function<bool(const Vec<Dim>&)> behindCurve = {})
+        : surfaces_(std::move(surfaces)), behindCurve_(std::move(behindCurve))
+    {
+    }
 
-    // Nothing to rebuild: boundary particles are ordinary (fixed) particles of the set.
-    void update(ParticleSet<Dim>&, Real) const {}
+    // Nothing to rebuild: boundary particles are ordinary (fixed) particles of the set. Where the
+    // scene gave a wall-distance function (and the set stores wall distances), the fluid
+    // particles' distances from the walls are refreshed (MorrisViscosity's extrapolated no-slip).
+    void update(ParticleSet<Dim>& ps, Real) const
+    {
+        if (!distance_ || ps.wallDistance.empty()) return;
+        const std::size_t n = ps.realCount();
+#pragma omp parallel for schedule(static)
+        for (std::size_t i = 0; i < n; ++i)
+            if (ps.type[i] == static_cast<int>(ParticleType::Fluid)) ps.wallDistance[i] = distance_(ps.x[i]);
+    }
+    // The distance of a point in the fluid from the nearest wall surface.
+    void setWallDistance(std::function<Real(const Vec<Dim>&)> distance) { distance_ = std::move(distance); }
+    bool providesWallDistance() const { return static_cast<bool>(distance_); }
 
     // True if x lies behind any wall surface.
-    bool crossed(const Vec<Dim>& x) const { return behindAnyWall(surfaces_, x); }
+    bool crossed(const Vec<Dim>& x) const
+    {
+        return behindAnyWall(surfaces_, x) || (behindCurve_ && behindCurve_(x));
+    }
 
     const std::vector<PlaneWall<Dim>>& surfaces() const { return surfaces_; }
 
 private:
     std::vector<PlaneWall<Dim>> surfaces_;
+    std::function<bool(const Vec<Dim>&)> behindCurve_;
+    std::function<Real(const Vec<Dim>&)> distance_;
 };
 
 } // namespace sph::boundary

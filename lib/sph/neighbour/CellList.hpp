@@ -101,6 +101,18 @@ public:
 
     static constexpr int ipow3() { return Dim == 1 ? 3 : (Dim == 2 ? 9 : 27); }
 
+    // The cell holding position p, clamped to the grid (also used for sampling probes).
+    std::size_t cellIndex(const Vec<Dim>& p) const
+    {
+        std::array<int, Dim> ijk;
+        for (int a = 0; a < Dim; ++a)
+        {
+            int idx = static_cast<int>(std::floor((p[a] - origin_[a]) / size_[a]));
+            ijk[a] = std::clamp(idx, 0, cells_[a] - 1);
+        }
+        return flatten(ijk);
+    }
+
 private:
     void setUpGrid(const std::vector<Vec<Dim>>& x, std::size_t n, Real minCellSize)
     {
@@ -143,17 +155,6 @@ private:
         }
         if (cellCount() > 200000000)
             throw FatalError("cell list: more than 2e8 cells; particles far outside the domain?");
-    }
-
-    std::size_t cellIndex(const Vec<Dim>& p) const
-    {
-        std::array<int, Dim> ijk;
-        for (int a = 0; a < Dim; ++a)
-        {
-            int idx = static_cast<int>(std::floor((p[a] - origin_[a]) / size_[a]));
-            ijk[a] = std::clamp(idx, 0, cells_[a] - 1);
-        }
-        return flatten(ijk);
     }
 
     std::size_t flatten(const std::array<int, Dim>& ijk) const

@@ -39,6 +39,10 @@ public:
     // Ghosts only (index k = ghost realCount() + k): the velocity viscous terms see, which for a
     // no-slip mirror differs from the ghost's kinematic velocity v (see GhostWalls).
     std::vector<Vec<Dim>> ghostViscousVelocity;
+    // Optional (empty unless the scene's walls provide it), real particles only: the distance
+    // from the nearest wall surface, of a fluid particle in front of it and of a boundary
+    // particle behind it; for the extrapolated no-slip of MorrisViscosity.
+    std::vector<Real> wallDistance;
 
     std::size_t size() const { return x.size(); }
     std::size_t realCount() const { return realCount_; }
@@ -79,6 +83,7 @@ public:
         permuteField(m, order);
         permuteField(type, order);
         permuteField(id, order);
+        if (!wallDistance.empty()) permuteField(wallDistance, order);
     }
 
     template <class T>

@@ -79,7 +79,7 @@ private:
     }
     static const char* typeName(int t)
     {
-        return t == 0 ? "fluid" : (t == 1 ? "wall" : "ghost");
+        return t == 0 ? "fluid" : t == 1 ? "wall" : t == 2 ? "ghost" : "wallInterface";
     }
     static std::string describe(const ParticleSet<Dim>& ps, std::size_t i)
     {

@@ -15,7 +15,9 @@
 #include "sph/neighbour/CellList.hpp"
 #include "sph/neighbour/Domain.hpp"
 #include "sph/particles/ParticleSet.hpp"
+#include "sph/core/FatalError.hpp"
 #include "sph/terms/FieldView.hpp"
+#include "sph/terms/MorrisViscosity.hpp"
 #include "sph/terms/PairGeometry.hpp"
 #include "sph/terms/XsphCorrection.hpp"
 
@@ -49,6 +51,13 @@ public:
         : particles_(std::move(particles)), domain_(domain), kernel_(kernel), eos_(eos),
           terms_(std::move(terms)), boundary_(std::move(boundary))
     {
+        if constexpr (Terms::template has<terms::MorrisViscosity>())
+            if (terms_.template get<terms::MorrisViscosity>().extrapolatesAtWalls() &&
+                particles_.wallDistance.empty())
+                throw FatalError("system/sphSchemes: 'noSlip extrapolated' needs the distances of the "
+                                 "particles from the walls, which this application's walls do not "
+                                 "provide; use 'noSlip wallVelocity' (ghost walls are no-slip by "
+                                 "construction)");
         updatePressure();
     }
 
@@ -141,6 +150,10 @@ public:
     Terms& terms() { return terms_; }
     const Terms& terms() const { return terms_; }
     Boundary& boundary() { return boundary_; }
+    // A scene whose walls are always wetted (internal flow, the periodic hill) lets its wall
+    // particles pull as well: there the floor below would make walls repulsive wherever the
+    // flow's pressure dips below p0, opening a gap along the wall.
+    void allowWallSuction(bool allow) { wallSuction_ = allow; }
 
 private:
     // Pressure from density. A wall particle can push but never pull: its pressure is not
@@ -155,7 +168,7 @@ private:
         for (std::size_t i = 0; i < n; ++i)
         {
             const Real p = eos_.pressure(particles_.rho[i]);
-            particles_.p[i] = particles_.type[i] == wall ? std::max(p, eos_.p0()) : p;
+            particles_.p[i] = particles_.type[i] == wall && !wallSuction_ ? std::max(p, eos_.p0()) : p;
         }
     }
 
@@ -167,6 +180,7 @@ private:
     Boundary boundary_;
     CellList<Dim> cells_;
     std::vector<SceneRates> rates_;
+    bool wallSuction_ = false;
 };
 
 } // namespace sph

@@ -34,6 +34,8 @@ public:
     // Asked after every step (after afterStep): a non-empty answer ends the run there, with the
     // answer as the reason in the log (steady state reached, ...). Empty by default.
     std::function<std::string()> stopRequested;
+    // Called after each .vtp is written, with its time (sampling function objects).
+    std::function<void(Real)> afterWrite;
     // Extra arrays for each .vtp (stress, ...); empty by default.
     std::function<std::vector<io::PointArray>()> extraArrays;
 
@@ -121,6 +123,7 @@ private:
     void write()
     {
         writer_.write(scene_.particles(), time_, extraArrays ? extraArrays() : std::vector<io::PointArray>{});
+        if (afterWrite) afterWrite(time_);
     }
 
     [[noreturn]] void fail(const std::string& diagnosis)

@@ -23,12 +23,14 @@ struct FluidProperties
     Real gamma = 7;
     Real p0 = 0;
 
-    static FluidProperties read(io::CaseFiles& files)
+    // 'nuElsewhere': the scene gives nu another way (the periodic hill's Re); then nu may be
+    // missing here and is 0 until the scene sets it.
+    static FluidProperties read(io::CaseFiles& files, bool nuElsewhere = false)
     {
         FluidProperties f;
         const auto& tp = files.dict("constant/transportProperties");
         tp.allowKeys({"nu", "rho0"});
-        f.nu = tp.getPositive("nu");
+        if (!nuElsewhere || tp.found("nu")) f.nu = tp.getPositive("nu");
         f.rho0 = tp.getPositive("rho0");
         const auto& es = files.dict("constant/equationOfState");
         es.allowKeys({"equationOfState", "c0", "gamma", "p0"});

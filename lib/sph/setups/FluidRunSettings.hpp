@@ -35,7 +35,8 @@ struct FluidRunSettings
     FluidProperties fluid;
 
     template <class Model>
-    static FluidRunSettings read(io::CaseFiles& files, const std::string& program)
+    static FluidRunSettings read(io::CaseFiles& files, const std::string& program,
+                                 bool nuElsewhere = false)
     {
         FluidRunSettings s;
         s.control = io::RunControl::read(files.dict("system/controlDict"), program);
@@ -50,17 +51,21 @@ struct FluidRunSettings
         if (!(s.densityBand[0] > 0 && s.densityBand[0] < 1 && s.densityBand[1] > 1))
             schemes.fatal("densityBand", "densityBand (low high) is relative to rho0 and needs "
                                          "0 < low < 1 < high");
-        s.fluid = FluidProperties::read(files);
+        s.fluid = FluidProperties::read(files, nuElsewhere);
         return s;
     }
 };
 
 // Run a built fluid scene to endTime as every fluid application does: .vtp/.pvd output, the
 // fluid monitor every step, the blow-up guard, re-sorting by cell every reorderInterval steps;
-// 'extraMonitor' (may be empty) is called after each step with the time.
+// 'extraMonitor' (may be empty) is called after each step with the time, 'stopRequested' after
+// it (a non-empty reason ends the run early, e.g. at steady state), 'afterWrite' after each
+// .vtp is written, with its time.
 template <class Model, class Scene>
 void runFluidScene(Scene& scene, const FluidRunSettings& settings, io::CaseFiles& files,
-                   const TimeStepLimits& limits, const std::function<void(Real)>& extraMonitor)
+                   const TimeStepLimits& limits, const std::function<void(Real)>& extraMonitor,
+                   const std::function<std::string()>& stopRequested = {},
+                   const std::function<void(Real)>& afterWrite = {})
 {
     io::VtpWriter writer(files.dir(), files.name());
     functionObjects::FluidMonitor<2> monitor(files.dir());
@@ -73,6 +78,8 @@ void runFluidScene(Scene& scene, const FluidRunSettings& settings, io::CaseFiles
         if (extraMonitor) extraMonitor(t);
         if (step % settings.reorderInterval == 0) scene.sortByCell();
     };
+    loop.stopRequested = stopRequested;
+    loop.afterWrite = afterWrite;
     loop.run();
     std::printf("Wrote %zu time(s) to %s.pvd\n", writer.written().size(),
                 (files.dir() / files.name()).string().c_str());

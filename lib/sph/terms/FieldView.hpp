@@ -19,11 +19,13 @@ struct FieldView
     const int* type;
     std::size_t realCount;
     const Vec<Dim>* ghostViscousVelocity;
+    const Real* wallDistance;  // nullptr unless the scene's walls provide it
 
     explicit FieldView(const ParticleSet<Dim>& ps)
         : x(ps.x.data()), v(ps.v.data()), rho(ps.rho.data()), p(ps.p.data()), m(ps.m.data()),
           type(ps.type.data()), realCount(ps.realCount()),
-          ghostViscousVelocity(ps.ghostViscousVelocity.data())
+          ghostViscousVelocity(ps.ghostViscousVelocity.data()),
+          wallDistance(ps.wallDistance.empty() ? nullptr : ps.wallDistance.data())
     {
     }
 

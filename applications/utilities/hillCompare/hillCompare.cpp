@@ -1,0 +1,193 @@
+// hillCompare: measures a periodicHillSPH run against a reference solution (the OpenFOAM
+// simpleFoam runs of validation/periodicHill/reference/openfoam), as a reviewer would: from the
+// output files. It reads the case's own dictionaries (for Re_h), the run's last sample
+// (postProcessing/sample/<time>/, or -time T), and the reference's profiles_Re<Re>_<mesh>.csv
+// and summary.csv, and reports
+//   - per station and overall: RMS over the interior profile points of u - u_ref, v - v_ref and
+//     |U - U_ref| (in U_b; the lines and points are the same as the reference's),
+//   - the separation point's difference (in h) and the reattachment point's relative difference.
+// Writes <case>/postProcessing/hillErrors.csv (one row) and hillProfileErrors.csv (per station).
+// Exit status: 0 all gates pass, 1 a gate fails, 2 bad input.
+#include "sph/core/FatalError.hpp"
+#include "sph/core/Format.hpp"
+#include "sph/io/CaseFiles.hpp"
+#include "sph/io/CsvTable.hpp"
+#include "sph/io/CsvWriter.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace fs = std::filesystem;
+using namespace sph;
+
+namespace
+{
+
+double argValue(int& k, int argc, char** argv)
+{
+    if (k + 1 >= argc) throw FatalError(std::string("option ") + argv[k] + " needs a value");
+    try
+    {
+        return std::stod(argv[++k]);
+    }
+    catch (const std::exception&)
+    {
+        throw FatalError(std::string("option ") + argv[k - 1] + ": '" + argv[k] + "' is not a number");
+    }
+}
+
+// The newest time directory under postProcessing/sample.
+fs::path latestSample(const fs::path& caseDir)
+{
+    const fs::path dir = caseDir / "postProcessing" / "sample";
+    if (!fs::is_directory(dir))
+        throw FatalError(dir.string() + ": no samples (has periodicHillSPH run in this case?)");
+    double best = -1;
+    fs::path found;
+    for (const auto& e : fs::directory_iterator(dir))
+    {
+        char* end = nullptr;
+        const std::string name = e.path().filename().string();
+        const double t = std::strtod(name.c_str(), &end);
+        if (end == name.c_str() + name.size() && t > best && fs::exists(e.path() / "separation.csv"))
+        {
+            best = t;
+            found = e.path();
+        }
+    }
+    if (found.empty()) throw FatalError(dir.string() + ": no complete sample time directory");
+    return found;
+}
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+    try
+    {
+        fs::path caseDir = ".", reference, sampleDir;
+        std::string mesh = "200x100", label;
+        double profileTol = 0.05, separationTol = 0.15, reattachmentTol = 0.05;
+        for (int k = 1; k < argc; ++k)
+        {
+            const std::string a = argv[k];
+            if (a == "-case" && k + 1 < argc) caseDir = argv[++k];
+            else if (a == "-reference" && k + 1 < argc) reference = argv[++k];
+            else if (a == "-mesh" && k + 1 < argc) mesh = argv[++k];
+            else if (a == "-label" && k + 1 < argc) label = argv[++k];
+            else if (a == "-time" && k + 1 < argc) sampleDir = caseDir / "postProcessing/sample" / argv[++k];
+            else if (a == "-profileTolerance") profileTol = argValue(k, argc, argv);
+            else if (a == "-separationTolerance") separationTol = argValue(k, argc, argv);
+            else if (a == "-reattachmentTolerance") reattachmentTol = argValue(k, argc, argv);
+            else if (a == "-help")
+            {
+                std::cout << "Usage: hillCompare [-case DIR] -reference DIR [-mesh 200x100] [-time T]\n"
+                             "       [-label NAME] [-profileTolerance 0.05] [-separationTolerance 0.15]\n"
+                             "       [-reattachmentTolerance 0.05]\n"
+                             "Compares a periodicHillSPH run's last sample with the reference's\n"
+                             "profiles_Re<Re>_<mesh>.csv and summary.csv (tolerances: RMS velocity in\n"
+                             "U_b, separation in h, reattachment relative).\n";
+                return 0;
+            }
+            else throw FatalError("unknown option '" + a + "' (see -help)");
+        }
+        if (reference.empty()) throw FatalError("-reference DIR is required (see -help)");
+
+        io::CaseFiles files(caseDir);
+        const auto& hill = files.dict("constant/periodicHillProperties");
+        const double ub = hill.getPositive("bulkVelocity"), h = hill.getPositive("hillHeight");
+        const double Re = hill.found("Re") ? hill.getPositive("Re")
+                                           : ub * h / files.dict("constant/transportProperties").getPositive("nu");
+        const std::string reName = str(std::round(Re));
+        if (sampleDir.empty()) sampleDir = latestSample(caseDir);
+
+        const io::CsvTable ref(reference / ("profiles_Re" + reName + "_" + mesh + ".csv"));
+        const io::CsvTable sph(sampleDir / "profiles.csv");
+        const auto rx = ref.column("xh"), ry = ref.column("yh"), ru = ref.column("u"), rv = ref.column("v");
+        const auto sx = sph.column("xh"), sy = sph.column("yh"), su = sph.column("u"), sv = sph.column("v");
+        if (rx.size() != sx.size())
+            throw FatalError((sampleDir / "profiles.csv").string() + ": " + std::to_string(sx.size()) +
+                             " points, the reference has " + std::to_string(rx.size()) +
+                             " (sampling { profilePoints } must match)");
+
+        struct Acc { double du2 = 0, dv2 = 0; int n = 0; };
+        std::map<double, Acc> perStation;
+        Acc all;
+        for (std::size_t k = 0; k < rx.size(); ++k)
+        {
+            if (std::abs(rx[k] - sx[k]) > 1e-9 || std::abs(ry[k] - sy[k]) > 1e-3)
+                throw FatalError((sampleDir / "profiles.csv").string() + ": point " + std::to_string(k) +
+                                 " is at (" + str(sx[k]) + ", " + str(sy[k]) + "), the reference's at (" +
+                                 str(rx[k]) + ", " + str(ry[k]) + ")");
+            // (the reference's lines start on its meshed wall polygon, up to 2e-4 h off the curve)
+            // The wall points are no-slip zeros in both: only interior points count.
+            const bool wall = k + 1 == rx.size() || rx[k + 1] != rx[k] || k == 0 || rx[k - 1] != rx[k];
+            if (wall) continue;
+            const double du = su[k] - ru[k], dv = sv[k] - rv[k];
+            for (Acc* a : {&perStation[rx[k]], &all})
+            {
+                a->du2 += du * du;
+                a->dv2 += dv * dv;
+                ++a->n;
+            }
+        }
+
+        const io::CsvTable summary(reference / "summary.csv");
+        const auto sRe = summary.column("Re"), sSep = summary.column("separationXh"),
+                   sRea = summary.column("reattachmentXh");
+        const auto sMesh = summary.textColumn("mesh");
+        double refSep = NAN, refRea = NAN;
+        for (std::size_t k = 0; k < sRe.size(); ++k)
+            if (std::round(sRe[k]) == std::round(Re) && sMesh[k] == mesh)
+            {
+                refSep = sSep[k];
+                refRea = sRea[k];
+            }
+        if (std::isnan(refSep))
+            throw FatalError((reference / "summary.csv").string() + ": no row for Re " + reName +
+                             " on mesh " + mesh);
+        const io::CsvTable sep(sampleDir / "separation.csv");
+        const double sphSep = sep.column("separationXh").at(0), sphRea = sep.column("reattachmentXh").at(0);
+        const double sepErr = std::abs(sphSep - refSep);
+        const double reaErr = std::abs(sphRea - refRea) / refRea;
+
+        const double rmsU = std::sqrt(all.du2 / all.n), rmsV = std::sqrt(all.dv2 / all.n);
+        const double rmsVel = std::sqrt((all.du2 + all.dv2) / all.n);
+        // NaN (no separation found) fails every comparison.
+        const bool pass = rmsVel <= profileTol && sepErr <= separationTol && reaErr <= reattachmentTol;
+
+        std::printf("hillCompare: %s, Re_h %s, sample %s, reference OpenFOAM %s\n",
+                    label.empty() ? caseDir.string().c_str() : label.c_str(), reName.c_str(),
+                    sampleDir.string().c_str(), mesh.c_str());
+        std::printf("  station x/h   RMS(u-u_ref)  RMS(v-v_ref)   [U_b]\n");
+        {
+            io::CsvWriter csv(caseDir / "postProcessing" / "hillProfileErrors.csv", {"xh", "rmsU", "rmsV", "rmsVelocity"});
+            for (const auto& [x, a] : perStation)
+            {
+                std::printf("  %10.2f   %12.4f  %12.4f\n", x, std::sqrt(a.du2 / a.n), std::sqrt(a.dv2 / a.n));
+                csv.row({x, std::sqrt(a.du2 / a.n), std::sqrt(a.dv2 / a.n), std::sqrt((a.du2 + a.dv2) / a.n)});
+            }
+        }
+        std::printf("  all ten      %12.4f  %12.4f   |U - U_ref| RMS %.4f (gate %.3g) %s\n", rmsU, rmsV, rmsVel,
+                    profileTol, rmsVel <= profileTol ? "pass" : "FAIL");
+        std::printf("  separation   x/h = %.4f, reference %.4f: difference %.4f h (gate %.3g h) %s\n", sphSep,
+                    refSep, sepErr, separationTol, sepErr <= separationTol ? "pass" : "FAIL");
+        std::printf("  reattachment x/h = %.4f, reference %.4f: difference %.2f%% (gate %.3g%%) %s\n", sphRea,
+                    refRea, 100 * reaErr, 100 * reattachmentTol, reaErr <= reattachmentTol ? "pass" : "FAIL");
+        io::CsvWriter csv(caseDir / "postProcessing" / "hillErrors.csv",
+                          {"Re", "rmsU", "rmsV", "rmsVelocity", "separationXh", "referenceSeparationXh",
+                           "separationError", "reattachmentXh", "referenceReattachmentXh",
+                           "reattachmentRelativeError", "pass"});
+        csv.row({Re, rmsU, rmsV, rmsVel, sphSep, refSep, sepErr, sphRea, refRea, reaErr, pass ? 1.0 : 0.0});
+        return pass ? 0 : 1;
+    }
+    catch (const std::exception& e)
+    {
+        std::cerr << e.what() << "\n";
+        return 2;
+    }
+}
