@@ -81,6 +81,21 @@ check viscosityMisspelt damBreak $S "unknown keyword 'zeta3'" "sed -i 's/^artifi
 check ghostsNotInDamBreak damBreak $S "compiled with wallModel boundaryParticles" "sed -i 's/^wallModel .*/wallModel ghostParticles;/' $S"
 check xsphNotInChannel poiseuille $S "compiled without xsph" "echo 'xsph 0.5;' >> $S"
 
+# Periodic hill.
+P=constant/periodicHillProperties
+check hillResolutionFraction periodicHill $P "resolution .*whole number" "sed -i 's/^resolution .*/resolution 12.5;/' $P"
+check hillResolutionTooLow periodicHill $P "'resolution' must be in the range" "sed -i 's/^resolution .*/resolution 2;/' $P"
+check hillNuAndRe periodicHill $T "either nu here or Re" "echo 'nu 0.01;' >> $T"
+check hillNoNu periodicHill $T "give nu .* or Re" "sed -i '/^Re /d' $P"
+check hillTurbulentRe periodicHill $P "laminar" "sed -i 's/^Re .*/Re 5000;/' $P"
+check hillNegativeBulk periodicHill $P "'bulkVelocity' must be positive" "sed -i 's/^bulkVelocity .*/bulkVelocity -1;/' $P"
+check hillSupersonic periodicHill $E "below the peak speed" "sed -i 's/^c0 .*/c0 1;/' $E"
+check hillLowerWallWord periodicHill $P "Valid: \\(hills flat\\)" "echo 'lowerWall wavy;' >> $P"
+check hillSteadyMisspelt periodicHill $P "unknown keyword 'windw'" "sed -i 's/window 9;/windw 9;/' $P"
+check hillNoSlipWord periodicHill $S "Valid: \\(wallVelocity extrapolated\\)" "sed -i 's/^noSlip .*/noSlip partial;/' $S"
+check interfaceDensityOnGhosts couette $S "interfaceDensity applies to boundary particles only" "echo 'interfaceDensity evolving;' >> $S"
+check extrapolatedNoWallDistance damBreak $S "needs the distances" "echo 'noSlip extrapolated;' >> $S"
+
 # Command-line errors.
 out=$("$bin/couetteSPH" -case "$work/doesNotExist" 2>&1); code=$?
 if [ $code -eq 1 ] && echo "$out" | grep -q "does not exist"; then echo "ok   missingCase"; pass=$((pass + 1)); else echo "FAIL missingCase ($code)"; fail=$((fail + 1)); fi

@@ -5,7 +5,7 @@
 //                     0.05 0.5 1 2 3 4 5 6 7 8, 'profilePoints' points uniformly from the lower
 //                     wall to the top wall (the wall points are the no-slip values 0), the same
 //                     lines and format as the OpenFOAM reference (validation/periodicHill);
-//   lowerWall.csv     xh,ut,tauw: the tangential velocity u_t/U_b at the normal distance
+//   lowerWall.csv     xh,yh,ut,tauw: (at the wall point x/h, y_w/h) the tangential velocity u_t/U_b at the normal distance
 //                     'wallDistance' dx above the lower wall at 'wallStations' stations, and the
 //                     wall shear it implies, tau_w/(rho U_b^2) ~ nu u_t / (delta U_b^2);
 //   separation.csv    separationXh,reattachmentXh: where u_t changes sign, + to - after the
@@ -117,7 +117,7 @@ public:
         }
         std::vector<Real> xh, ut;
         {
-            io::CsvWriter csv(dir / "lowerWall.csv", {"xh", "ut", "tauw"});
+            io::CsvWriter csv(dir / "lowerWall.csv", {"xh", "yh", "ut", "tauw"});
             const Real delta = s_.wallDistance * dx_;
             for (int k = 0; k < s_.wallStations; ++k)
             {
@@ -130,7 +130,7 @@ public:
                 const Real t = u ? u->dot(tangent) / ub_ : 0.0;
                 xh.push_back(x / h);
                 ut.push_back(t);
-                csv.row({x / h, t, nu_ * t / (delta * ub_)});
+                csv.row({x / h, hill_.height(x) / h, t, nu_ * t / (delta * ub_)});
             }
         }
         const auto points = findSeparation(xh, ut);

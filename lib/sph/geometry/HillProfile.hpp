@@ -21,17 +21,22 @@ public:
     static constexpr Real topWall = 3.035;     // flat top wall, in units of h
     static constexpr Real footPosition = 54.0 / 28.0;
 
-    explicit HillProfile(Real hillHeight = 1.0) : h_(hillHeight) {}
+    // 'flat': the lower wall at the crest height everywhere: a plane channel 2.035h wide with the
+    // same walls, for checking the wall model against the analytic Poiseuille flow.
+    explicit HillProfile(Real hillHeight = 1.0, bool flat = false) : h_(hillHeight), flat_(flat) {}
+
+    bool flat() const { return flat_; }
 
     Real hillHeight() const { return h_; }
     Real length() const { return period * h_; }
     Real top() const { return topWall * h_; }
 
     // Lower-wall height y_w(x), x taken modulo the period.
-    Real height(Real x) const { return h_ * evaluate(toMillimetres(x), false) / 28.0; }
+    Real height(Real x) const { return flat_ ? h_ : h_ * evaluate(toMillimetres(x), false) / 28.0; }
     // Slope dy_w/dx.
     Real slope(Real x) const
     {
+        if (flat_) return 0.0;
         const Real xm = toMillimetres(x);
         const Real sign = mirrored(x) ? -1.0 : 1.0;
         return sign * evaluate(xm, true);  // d(mm)/d(mm) = d(y/h)/d(x/h): dimensionless
@@ -77,6 +82,7 @@ private:
     }
 
     Real h_;
+    bool flat_ = false;
 };
 
 } // namespace sph::geometry

@@ -140,7 +140,8 @@ public:
     {
         const int t = particles_.type[i];
         return t == static_cast<int>(ParticleType::Fluid) ||
-               t == static_cast<int>(ParticleType::Wall);
+               t == static_cast<int>(ParticleType::Wall) ||
+               (interfaceEvolves_ && t == static_cast<int>(ParticleType::WallInterface));
     }
     void wrap(Vec<Dim>& x) const { domain_.wrap(x); }
 
@@ -154,6 +155,12 @@ public:
     // particles pull as well: there the floor below would make walls repulsive wherever the
     // flow's pressure dips below p0, opening a gap along the wall.
     void allowWallSuction(bool allow) { wallSuction_ = allow; }
+    // 'interfaceDensity evolving': the interface particles on the wall surface evolve their
+    // density by continuity too (as all boundary particles of DualSPHysics' dynamic boundary do),
+    // instead of keeping rho0 (seed §4.2). Then the surface itself pushes back on fluid that
+    // comes close, not only the layers behind it: on the periodic hill's flanks fluid particles
+    // otherwise crept onto the interface line (dx = h/10 and h/20, within one flow time).
+    void evolveInterfaceDensity(bool evolve) { interfaceEvolves_ = evolve; }
 
 private:
     // Pressure from density. A wall particle can push but never pull: its pressure is not
@@ -181,6 +188,7 @@ private:
     CellList<Dim> cells_;
     std::vector<SceneRates> rates_;
     bool wallSuction_ = false;
+    bool interfaceEvolves_ = false;
 };
 
 } // namespace sph

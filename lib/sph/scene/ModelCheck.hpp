@@ -21,7 +21,7 @@ inline const std::vector<std::string>& sphSchemesKeywords()
         "kernel",          "smoothingLengthRatio", "viscosity",        "wallModel",
         "timeIntegration", "artificialViscosity",  "artificialStress", "xsph",
         "reorderInterval", "densityBand",         "densityDiffusion",
-        "ghostVelocity",   "noSlip"};
+        "ghostVelocity",   "noSlip",               "interfaceDensity"};
     return keys;
 }
 

@@ -6,6 +6,7 @@
 //   smoothingLengthRatio 1.3;      // h / dx, [1, 3]
 //   reorderInterval      100;      // steps between re-sorting particles by cell
 //   densityBand          (0.5 1.5);// blow-up guard: allowed rho / rho0
+//   interfaceDensity     fixed;    // boundary particles only: fixed (seed §4.2) | evolving
 #pragma once
 
 #include "sph/io/CaseFiles.hpp"
@@ -32,6 +33,7 @@ struct FluidRunSettings
     Real hOverDx = 1.3;
     long reorderInterval = 100;
     Vec<2> densityBand = Vec<2>(0.5, 1.5);
+    bool interfaceDensityEvolves = false;
     FluidProperties fluid;
 
     template <class Model>
@@ -51,6 +53,15 @@ struct FluidRunSettings
         if (!(s.densityBand[0] > 0 && s.densityBand[0] < 1 && s.densityBand[1] > 1))
             schemes.fatal("densityBand", "densityBand (low high) is relative to rho0 and needs "
                                          "0 < low < 1 < high");
+        if (schemes.found("interfaceDensity"))
+        {
+            if (std::string(Model::Boundary::name) != "boundaryParticles")
+                schemes.fatal("interfaceDensity", program + " has " + Model::Boundary::name +
+                                                      " walls: interfaceDensity applies to boundary "
+                                                      "particles only");
+            s.interfaceDensityEvolves =
+                schemes.getWord("interfaceDensity", {"fixed", "evolving"}) == "evolving";
+        }
         s.fluid = FluidProperties::read(files, nuElsewhere);
         return s;
     }
@@ -78,6 +89,7 @@ void runFluidScene(Scene& scene, const FluidRunSettings& settings, io::CaseFiles
         if (extraMonitor) extraMonitor(t);
         if (step % settings.reorderInterval == 0) scene.sortByCell();
     };
+    scene.evolveInterfaceDensity(settings.interfaceDensityEvolves);
     loop.stopRequested = stopRequested;
     loop.afterWrite = afterWrite;
     loop.run();

@@ -8,9 +8,18 @@
 //          particles evenly spread between the walls (gap = 3.035h - y_w), the first and last
 //          half a spacing from the walls, each with the mass rho0 dx dy_i of its cell; so no
 //          particle starts closer to a wall than the lattice would put it and the mass is exact.
-//   walls  boundary particles (seed §4.2): the interface layer evenly spaced by arc length ON
-//          the hill curve and on the top wall, wall layers on parallel curves one dx apart
-//          behind them, enough to fill the kernel support (2h).
+//   walls  boundary particles, rows evenly spaced by arc length on curves parallel to the hill
+//          and to the top wall, one dx apart, enough to fill the kernel support (2h), their
+//          density evolving by continuity, in one of two arrangements (wallParticles):
+//          surface    seed §4.2: an interface row ON the wall (density rho0, or evolving with
+//                     system/sphSchemes interfaceDensity evolving) and wall rows behind it;
+//          staggered  rows at dx/2, 3dx/2, 5dx/2 behind the wall (as Morris, Fox & Zhu 1997 and
+//                     Adami, Hu & Adams 2012 lay them), so that each boundary particle's cell
+//                     dx^2 tiles the wall exactly as the fluid's cells tile the fluid. With
+//                     'surface' the interface row's cells and the first fluid row's overlap by
+//                     dx/2: every wall sum counts that strip twice, and a plane channel of these
+//                     walls (lowerWall flat) needed 12-18% too much driving force; staggered,
+//                     2% at 10 particles per h (validation/periodicHill/README.md).
 // Initial velocity: at rest, or the flow of the stream function psi = Q F(s), F = 3 s^2 - 2 s^3,
 // s = (y - y_w) / (3.035h - y_w) the fraction of the local gap: u = 6 Q s (1 - s) / gap (the
 // plane-Poiseuille profile of the gap), v = u y_w'(x) (1 - s). It is divergence-free, carries
@@ -24,6 +33,9 @@
 //   Re            100;        // optional: U_b h / nu; then constant/transportProperties has no nu
 //   resolution    20;         // particles per hill height (dx = h / resolution), whole, >= 5
 //   initialFlow   poiseuille; // poiseuille | rest
+//   lowerWall     hills;      // hills | flat (a plane channel 2.035h wide: the analytic check of
+//                             // the wall model, force 12 nu U_b / (2.035h)^2 and a parabola)
+//   wallParticles staggered;  // staggered | surface (seed §4.2), see above
 #pragma once
 
 #include "sph/boundary/BoundaryParticles.hpp"
@@ -50,12 +62,14 @@ struct PeriodicHillParameters
     int resolution = 0;
     int wallLayers = 0;            // layers behind the interface layer
     bool startFromPoiseuille = true;
+    bool staggered = true;         // wall rows staggered by dx/2 (else: on the surface, seed §4.2)
     geometry::HillProfile hill;
 
     static PeriodicHillParameters read(const io::Dictionary& d, Real hOverDx)
     {
         PeriodicHillParameters p;
-        d.allowKeys({"hillHeight", "bulkVelocity", "Re", "resolution", "initialFlow",
+        d.allowKeys({"hillHeight", "bulkVelocity", "Re", "resolution", "initialFlow", "lowerWall",
+                     "wallParticles",
                      "controller", "steadyState", "sampling"});
         p.hillHeight = d.getPositive("hillHeight");
         p.bulkVelocity = d.getPositive("bulkVelocity");
@@ -68,7 +82,10 @@ struct PeriodicHillParameters
         p.dx = p.hillHeight / p.resolution;
         if (d.found("initialFlow"))
             p.startFromPoiseuille = d.getWord("initialFlow", {"poiseuille", "rest"}) == "poiseuille";
-        p.hill = geometry::HillProfile(p.hillHeight);
+        const bool flat = d.found("lowerWall") && d.getWord("lowerWall", {"hills", "flat"}) == "flat";
+        p.hill = geometry::HillProfile(p.hillHeight, flat);
+        if (d.found("wallParticles"))
+            p.staggered = d.getWord("wallParticles", {"staggered", "surface"}) == "staggered";
         p.wallLayers = static_cast<int>(std::ceil(2.0 * hOverDx - 1e-9));
         return p;
     }
@@ -105,19 +122,23 @@ struct PeriodicHillParameters
         const auto slope = [this](Real x) { return hill.slope(x); };
         const auto distance = wallDistance();
         for (std::size_t i = 0; i < ps.realCount(); ++i) ps.wallDistance.push_back(distance(ps.x[i]));
-        for (int layer = 0; layer <= wallLayers; ++layer)
+        // Rows behind each wall: 'surface' puts the first on the wall (interface particles) and
+        // wallLayers more behind it; 'staggered' puts wallLayers rows at (l + 1/2) dx.
+        const int rows = staggered ? wallLayers : wallLayers + 1;
+        for (int layer = 0; layer < rows; ++layer)
         {
-            const auto type = layer == 0 ? ParticleType::WallInterface : ParticleType::Wall;
-            for (const auto& c : geometry::evenlySpacedAlong(height, slope, L, layer * dx, dx))
+            const auto type = layer == 0 && !staggered ? ParticleType::WallInterface : ParticleType::Wall;
+            const Real depth = staggered ? (layer + 0.5) * dx : layer * dx;
+            const Real mass = rho0 * dx * dx;
+            for (const auto& c : geometry::evenlySpacedAlong(height, slope, L, depth, dx))
             {
-                ps.addReal(c.x, Vec<2>::Zero(), rho0, rho0 * dx * dx, type);
-                ps.wallDistance.push_back(layer * dx);  // depth behind the wall surface
+                ps.addReal(c.x, Vec<2>::Zero(), rho0, mass, type);
+                ps.wallDistance.push_back(depth);  // depth behind the wall surface
             }
             for (int i = 0; i < columns(); ++i)
             {
-                ps.addReal(Vec<2>((i + 0.5) * dx, H + layer * dx), Vec<2>::Zero(), rho0,
-                           rho0 * dx * dx, type);
-                ps.wallDistance.push_back(layer * dx);
+                ps.addReal(Vec<2>((i + 0.5) * dx, H + depth), Vec<2>::Zero(), rho0, mass, type);
+                ps.wallDistance.push_back(depth);
             }
         }
         return ps;

@@ -111,13 +111,15 @@ int runPeriodicHill(int argc, char** argv, const std::string& program, const std
                            "solves laminar flow, Re_h <= 200");
 
         const Real dx = hill.dx, h = settings.hOverDx * dx;
-        // The fastest flow is over the crest, about twice the bulk velocity.
-        const Real uRef = 2 * hill.bulkVelocity;
+        // The fastest flow is over the crest: 1.38 U_b in the OpenFOAM reference at Re_h = 100
+        // (validation/periodicHill/reference/openfoam), 1.5 U_b for a plane channel.
+        const Real uRef = 1.5 * hill.bulkVelocity;
         const Real mach = uRef / fluid.c0;
         const auto& eosDict = files.dict("constant/equationOfState");
         if (mach >= 1.0)
-            eosDict.fatal("c0", "c0 = " + str(fluid.c0) + " is below the crest speed 2 U_b = " +
-                                    str(uRef) + ": the weakly-compressible model needs Mach <= 0.1");
+            eosDict.fatal("c0", "c0 = " + str(fluid.c0) + " is below the peak speed 1.5 U_b = " +
+                                    str(uRef) + ": the weakly-compressible model needs "
+                                    "Mach <= 0.1");
 
         // First guess of the force: plane Poiseuille flow through the crest gap.
         const Real crestGap = hill.top() - hill.hill.height(0.0);
@@ -155,12 +157,13 @@ int runPeriodicHill(int argc, char** argv, const std::string& program, const std
                     hill.hillHeight, hill.resolution, settings.hOverDx, nFluid,
                     scene.particles().realCount() - nFluid, hill.wallLayers,
                     fluidArea / (hill.hillHeight * hill.hillHeight));
-        std::printf("Flow    : U_b %g m/s, nu %g m^2/s, Re_h = %g, Mach 2 U_b / c0 = %g, p0 = %g Pa; "
+        std::printf("Flow    : U_b %g m/s, nu %g m^2/s, Re_h = %g, Mach 1.5 U_b / c0 = %g, p0 = %g Pa; "
                     "started %s\n",
                     hill.bulkVelocity, fluid.nu, Re, mach, fluid.p0,
                     hill.startFromPoiseuille ? "from local Poiseuille profiles" : "at rest");
-        std::printf("Driving : body force by a PI controller, timeScale %g s, first guess %g m/s^2\n",
-                    run.controllerTimeScale, force0);
+        std::printf("Driving : body force by a PI controller, timeScale %g s, first guess %g m/s^2%s\n",
+                    run.controllerTimeScale, force0,
+                    hill.hill.flat() ? " (lowerWall flat: the exact steady force of the plane channel)" : "");
         if (run.steady)
             std::printf("Steady  : stop when over %g s the crest bulk velocity stays within %g%% of "
                         "U_b and force and kinetic energy vary by < %g%% and < %g%%\n",

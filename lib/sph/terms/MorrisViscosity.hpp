@@ -12,7 +12,7 @@
 // fluid). 'noSlip extrapolated' gives each boundary particle B, for the pair with fluid A, the
 // velocity the flow would have continued to behind the wall (Morris, Fox & Zhu 1997, J. Comput.
 // Phys. 136, 214, §2.5): v_B = v_w - (d_B / d_A)(v_A - v_w), i.e. the pair sees
-//   v_A - v_B = beta (v_A - v_w),   beta = min(beta_max, 1 + d_B / d_A),   beta_max = 1.5,
+//   v_A - v_B = beta (v_A - v_w),   beta = min(beta_max, 1 + d_B / d_A),   beta_max = 6,
 // with d_A, d_B the distances of A and B from the wall surface (the scene's walls provide them).
 //
 // Usage (system/sphSchemes):  viscosity Morris;   mu = rho0 nu from constant/transportProperties
@@ -70,7 +70,12 @@ public:
     Real dynamicViscosity() const { return 0.5 * twoMu_; }
 
 private:
-    static constexpr Real betaMax = 1.5;
+    // Wall rows at dx/2, 3dx/2, 5dx/2 behind the wall and the first fluid row dx/2 in front need
+    // beta up to 1 + (5dx/2) / (dx/2) = 6 for the linear extension through the wall; the cap
+    // only bites for a particle closer to the wall than its nominal dx/2, where 1/d_A would
+    // explode. (Morris et al. capped at 1.5; that left a plane channel of these walls with 6%
+    // too little drag at 20 particles across.)
+    static constexpr Real betaMax = 6.0;
     static constexpr int fluid = static_cast<int>(ParticleType::Fluid);
     static bool isBoundary(int t)
     {
