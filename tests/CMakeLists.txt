@@ -18,7 +18,7 @@ endforeach()
 # Smoke: every tutorial for a short physical time (its own dictionaries otherwise unchanged).
 set(SPH_TEST_WORK ${CMAKE_BINARY_DIR}/testRuns)
 # name:physical time of the smoke run
-foreach(entry couette:0.2 poiseuille:0.2 damBreak:0.002 damBreakClosedTank:0.005)
+foreach(entry couette:0.2 poiseuille:0.2 damBreak:0.002 damBreakClosedTank:0.005 periodicHill:0.02)
     string(REPLACE ":" ";" parts ${entry})
     list(GET parts 0 tutorial)
     list(GET parts 1 smokeEnd)
@@ -50,3 +50,6 @@ set_tests_properties(validation_editedCases PROPERTIES
 add_test(NAME validation_damBreak COMMAND ${PROJECT_SOURCE_DIR}/validation/damBreak/Allrun 50)
 set_tests_properties(validation_damBreak PROPERTIES
                      LABELS validation ENVIRONMENT "SPH_BIN=${CMAKE_BINARY_DIR}/bin" TIMEOUT 1500)
+add_test(NAME validation_periodicHillWalls COMMAND ${PROJECT_SOURCE_DIR}/validation/periodicHill/checkWalls 10)
+set_tests_properties(validation_periodicHillWalls PROPERTIES
+                     LABELS validation ENVIRONMENT "SPH_BIN=${CMAKE_BINARY_DIR}/bin" TIMEOUT 900)

@@ -7,6 +7,10 @@
 //     |U - U_ref| (in U_b; the lines and points are the same as the reference's),
 //   - the separation point's difference (in h) and the reattachment point's relative difference.
 // Writes <case>/postProcessing/hillErrors.csv (one row) and hillProfileErrors.csv (per station).
+// With -analytic (a case with 'lowerWall flat', the plane channel 2.035h wide) the reference is
+// the steady plane Poiseuille flow instead: u/U_b = 6 s (1 - s), v = 0 on the same lines, and
+// the driving force 12 nu U_b / (2.035h)^2 against the mean of the last quarter of the run's
+// force history; written to postProcessing/channelCheck.csv.
 // Exit status: 0 all gates pass, 1 a gate fails, 2 bad input.
 #include "sph/core/FatalError.hpp"
 #include "sph/core/Format.hpp"
@@ -71,7 +75,8 @@ int main(int argc, char** argv)
     {
         fs::path caseDir = ".", reference, sampleDir;
         std::string mesh = "200x100", label;
-        double profileTol = 0.05, separationTol = 0.15, reattachmentTol = 0.05;
+        double profileTol = 0.05, separationTol = 0.15, reattachmentTol = 0.05, forceTol = 0.05;
+        bool analytic = false;
         for (int k = 1; k < argc; ++k)
         {
             const std::string a = argv[k];
@@ -83,11 +88,14 @@ int main(int argc, char** argv)
             else if (a == "-profileTolerance") profileTol = argValue(k, argc, argv);
             else if (a == "-separationTolerance") separationTol = argValue(k, argc, argv);
             else if (a == "-reattachmentTolerance") reattachmentTol = argValue(k, argc, argv);
+            else if (a == "-forceTolerance") forceTol = argValue(k, argc, argv);
+            else if (a == "-analytic") analytic = true;
             else if (a == "-help")
             {
                 std::cout << "Usage: hillCompare [-case DIR] -reference DIR [-mesh 200x100] [-time T]\n"
                              "       [-label NAME] [-profileTolerance 0.05] [-separationTolerance 0.15]\n"
                              "       [-reattachmentTolerance 0.05]\n"
+                             "   or: hillCompare [-case DIR] -analytic [-profileTolerance 0.05] [-forceTolerance 0.05]\n"
                              "Compares a periodicHillSPH run's last sample with the reference's\n"
                              "profiles_Re<Re>_<mesh>.csv and summary.csv (tolerances: RMS velocity in\n"
                              "U_b, separation in h, reattachment relative).\n";
@@ -95,7 +103,7 @@ int main(int argc, char** argv)
             }
             else throw FatalError("unknown option '" + a + "' (see -help)");
         }
-        if (reference.empty()) throw FatalError("-reference DIR is required (see -help)");
+        if (reference.empty() && !analytic) throw FatalError("-reference DIR or -analytic is required (see -help)");
 
         io::CaseFiles files(caseDir);
         const auto& hill = files.dict("constant/periodicHillProperties");
@@ -104,6 +112,52 @@ int main(int argc, char** argv)
                                            : ub * h / files.dict("constant/transportProperties").getPositive("nu");
         const std::string reName = str(std::round(Re));
         if (sampleDir.empty()) sampleDir = latestSample(caseDir);
+        if (analytic)
+        {
+            if (!hill.found("lowerWall") || hill.getWord("lowerWall", {"hills", "flat"}) != "flat")
+                hill.fatal("lowerWall", "-analytic compares with plane Poiseuille flow: the case needs "
+                                        "'lowerWall flat;'");
+            const io::CsvTable sph(sampleDir / "profiles.csv");
+            const auto sx = sph.column("xh"), sy = sph.column("yh"), su = sph.column("u"), sv = sph.column("v");
+            double sum2 = 0;
+            int n = 0;
+            for (std::size_t k = 0; k < sx.size(); ++k)
+            {
+                const double s = (sy[k] - 1.0) / 2.035;
+                if (s <= 1e-9 || s >= 1 - 1e-9) continue;  // the no-slip wall points
+                const double du = su[k] - 6 * s * (1 - s);
+                sum2 += du * du + sv[k] * sv[k];
+                ++n;
+            }
+            const double rms = std::sqrt(sum2 / n);
+            const io::CsvTable history(caseDir / "postProcessing" / "bulkVelocity.csv");
+            const auto t = history.column("time"), f = history.column("force");
+            double fSum = 0;
+            int fN = 0;
+            for (std::size_t k = 0; k < t.size(); ++k)
+                if (t[k] >= 0.75 * t.back())
+                {
+                    fSum += f[k];
+                    ++fN;
+                }
+            const double nu = ub * h / Re, gap = 2.035 * h;
+            const double exactForce = 12 * nu * ub / (gap * gap), force = fSum / fN;
+            const double forceErr = (force - exactForce) / exactForce;
+            const bool pass = rms <= profileTol && std::abs(forceErr) <= forceTol;
+            std::printf("hillCompare -analytic: %s, plane channel 2.035h, Re_h %s, sample %s\n",
+                        label.empty() ? caseDir.string().c_str() : label.c_str(), reName.c_str(),
+                        sampleDir.string().c_str());
+            std::printf("  profiles   RMS |U - U_Poiseuille| = %.4f U_b (gate %.3g) %s\n", rms, profileTol,
+                        rms <= profileTol ? "pass" : "FAIL");
+            std::printf("  force      %.6g (mean over t >= %.3g) against 12 nu U_b / (2.035h)^2 = %.6g: "
+                        "%+.2f%% (gate %.3g%%) %s\n",
+                        force, 0.75 * t.back(), exactForce, 100 * forceErr, 100 * forceTol,
+                        std::abs(forceErr) <= forceTol ? "pass" : "FAIL");
+            io::CsvWriter csv(caseDir / "postProcessing" / "channelCheck.csv",
+                              {"Re", "rmsVelocity", "force", "exactForce", "forceRelativeError", "pass"});
+            csv.row({Re, rms, force, exactForce, forceErr, pass ? 1.0 : 0.0});
+            return pass ? 0 : 1;
+        }
 
         const io::CsvTable ref(reference / ("profiles_Re" + reName + "_" + mesh + ".csv"));
         const io::CsvTable sph(sampleDir / "profiles.csv");
