@@ -5,7 +5,7 @@ function(sph_application name)
     set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 endfunction()
 
-foreach(app couetteSPH poiseuilleSPH damBreakSPH)
+foreach(app couetteSPH poiseuilleSPH damBreakSPH ringCollisionSPH oscillatingPlateSPH)
     if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${app}/${app}.cpp)
         sph_application(${app} ${app}/${app}.cpp)
     endif()

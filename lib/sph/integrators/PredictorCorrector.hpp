@@ -3,8 +3,10 @@
 //   predictor   phi* = phi^n + dt/2 F(phi^n)
 //   corrector   phi^{n+1/2} = phi^n + dt/2 F(phi*)
 //   update      phi^{n+1} = 2 phi^{n+1/2} - phi^n  (= phi^n + dt F(phi*))
-// for phi = (x, v, rho) of every integrated particle. The scene refreshes ghosts, pressure
-// and neighbours before each of the two force evaluations.
+// for phi = (x, v, rho) of every integrated particle, and the deviatoric stress S of a scene that
+// has one (an elastic solid: the scene provides deviatoricStress() and rates()[i].dSdt, and
+// evolvesStress(i)). The scene refreshes ghosts, pressure and neighbours before each of the two
+// force evaluations.
 //
 // The Scene must provide: particles() (a ParticleSet), rates() (per-particle dvdt, drhodt),
 // positionRate(i) (dx/dt, v or the XSPH-corrected velocity), computeRates(time),
@@ -15,10 +17,21 @@
 
 #include "sph/core/Types.hpp"
 
+#include <type_traits>
+#include <utility>
 #include <vector>
 
 namespace sph::integrators
 {
+
+namespace detail
+{
+template <class Scene, class = void>
+struct HasStress : std::false_type {};
+template <class Scene>
+struct HasStress<Scene, std::void_t<decltype(std::declval<Scene&>().deviatoricStress())>>
+    : std::true_type {};
+} // namespace detail
 
 template <int Dim>
 class PredictorCorrector
@@ -35,6 +48,11 @@ public:
         x0_.assign(ps.x.begin(), ps.x.begin() + n);
         v0_.assign(ps.v.begin(), ps.v.begin() + n);
         rho0_.assign(ps.rho.begin(), ps.rho.begin() + n);
+        if constexpr (detail::HasStress<Scene>::value)
+        {
+            const auto& S = scene.deviatoricStress();
+            S0_.assign(S.begin(), S.begin() + n);
+        }
 
         scene.computeRates(time);
         advance(scene, 0.5 * dt);
@@ -64,11 +82,15 @@ private:
                 ps.v[i] = v0_[i] + tau * rates[i].dvdt;
             }
             if (scene.evolvesDensity(i)) ps.rho[i] = rho0_[i] + tau * rates[i].drhodt;
+            if constexpr (detail::HasStress<Scene>::value)
+                if (scene.evolvesStress(i))
+                    scene.deviatoricStress()[i] = S0_[i] + tau * rates[i].dSdt;
         }
     }
 
     std::vector<Vec<Dim>> x0_, v0_, positionRate_;
     std::vector<Real> rho0_;
+    std::vector<Tensor<Dim>> S0_;
 };
 
 } // namespace sph::integrators

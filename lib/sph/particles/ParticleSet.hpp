@@ -22,7 +22,9 @@ enum class ParticleType : int
     Fluid = 0,
     Wall = 1,           // fixed boundary particle of a wall layer: density evolves (seed §4.2)
     Ghost = 2,          // mirror image of a fluid particle across a wall (seed §4.1)
-    WallInterface = 3   // fixed boundary particle on the wall surface: density stays rho0
+    WallInterface = 3,  // fixed boundary particle on the wall surface: density stays rho0
+    Solid = 4,          // elastic solid particle (SolidScene): moves, density and stress evolve
+    SolidFixed = 5      // solid particle held in place (a clamp): density and stress evolve
 };
 
 template <int Dim>

@@ -35,7 +35,9 @@ public:
         {
             if (!ps.x[i].allFinite() || !ps.v[i].allFinite() || !std::isfinite(ps.rho[i]) ||
                 ps.rho[i] < rhoMin_ || ps.rho[i] > rhoMax_ ||
-                (ps.type[i] == static_cast<int>(ParticleType::Fluid) && crossed(ps.x[i])))
+                ((ps.type[i] == static_cast<int>(ParticleType::Fluid) ||
+                  ps.type[i] == static_cast<int>(ParticleType::Solid)) &&
+                 crossed(ps.x[i])))
                 bad = std::min(bad, i);
         }
         if (bad == n) return std::nullopt;
@@ -79,7 +81,16 @@ private:
     }
     static const char* typeName(int t)
     {
-        return t == 0 ? "fluid" : (t == 1 ? "wall" : "ghost");
+        switch (t)
+        {
+        case 0: return "fluid";
+        case 1: return "wall";
+        case 2: return "ghost";
+        case 3: return "wall interface";
+        case 4: return "solid";
+        case 5: return "fixed solid";
+        default: return "unknown";
+        }
     }
     static std::string describe(const ParticleSet<Dim>& ps, std::size_t i)
     {

@@ -8,6 +8,8 @@
 #include "sph/terms/ArtificialViscosity.hpp"
 #include "sph/terms/DensityDiffusion.hpp"
 #include "sph/terms/MorrisViscosity.hpp"
+#include "sph/terms/SolidArtificialStress.hpp"
+#include "sph/terms/VelocityGradient.hpp"
 #include "sph/terms/XsphCorrection.hpp"
 
 namespace sph
@@ -21,7 +23,7 @@ inline const std::vector<std::string>& sphSchemesKeywords()
         "kernel",          "smoothingLengthRatio", "viscosity",        "wallModel",
         "timeIntegration", "artificialViscosity",  "artificialStress", "xsph",
         "reorderInterval", "densityBand",         "densityDiffusion",
-        "ghostVelocity"};
+        "ghostVelocity",   "velocityGradient"};
     return keys;
 }
 
@@ -40,10 +42,15 @@ void checkModelSchemes(const io::Dictionary& schemes, const std::string& program
         checkTermAbsent(schemes, program, "densityDiffusion");
     if constexpr (!Model::Terms::template has<terms::ArtificialViscosity>())
         checkTermAbsent(schemes, program, "artificialViscosity");
-    if constexpr (!Model::Terms::template has<terms::ArtificialStress>())
+    if constexpr (!Model::Terms::template has<terms::ArtificialStress>() &&
+                  !Model::Terms::template has<terms::SolidArtificialStress>())
         checkTermAbsent(schemes, program, "artificialStress");
     if constexpr (!Model::Terms::template has<terms::XsphCorrection>())
         checkTermAbsent(schemes, program, "xsph");
+    if constexpr (!Model::Terms::template has<terms::VelocityGradient>())
+        if (schemes.found("velocityGradient"))
+            schemes.fatal("velocityGradient", program + " has no velocity gradient (it is not an "
+                                                        "elastic-solid application); remove the entry");
 }
 
 } // namespace sph

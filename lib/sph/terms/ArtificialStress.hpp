@@ -36,26 +36,31 @@ public:
     {
         Real xi = 0;
         int n = 4;
-        if (c.schemes && c.schemes->found("artificialStress"))
+        readArtificialStressEntry(c.schemes, xi, n);
+        return ArtificialStress(xi, n, c.kernelAtSpacing);
+    }
+
+    // The entry 'artificialStress { xi 0.3; n 4; }' (or 'off': xi = 0) of system/sphSchemes,
+    // shared with the solid's artificial stress (SolidArtificialStress).
+    static void readArtificialStressEntry(const io::Dictionary* schemes, Real& xi, int& n)
+    {
+        if (!schemes || !schemes->found("artificialStress")) return;
+        if (schemes->isDict("artificialStress"))
         {
-            if (c.schemes->isDict("artificialStress"))
+            const auto& d = schemes->subDict("artificialStress");
+            d.allowKeys({"xi", "n"});
+            xi = d.found("xi") ? d.getInRange("xi", 0.0, 10.0) : 0.3;
+            if (d.found("n"))
             {
-                const auto& d = c.schemes->subDict("artificialStress");
-                d.allowKeys({"xi", "n"});
-                xi = d.found("xi") ? d.getInRange("xi", 0.0, 10.0) : 0.3;
-                if (d.found("n"))
-                {
-                    const double nValue = d.getInRange("n", 1, 16);
-                    if (nValue != std::floor(nValue)) d.fatal("n", "n must be a whole number");
-                    n = static_cast<int>(nValue);
-                }
-            }
-            else
-            {
-                c.schemes->getWord("artificialStress", {"off"});
+                const double nValue = d.getInRange("n", 1, 16);
+                if (nValue != std::floor(nValue)) d.fatal("n", "n must be a whole number");
+                n = static_cast<int>(nValue);
             }
         }
-        return ArtificialStress(xi, n, c.kernelAtSpacing);
+        else
+        {
+            schemes->getWord("artificialStress", {"off"});
+        }
     }
 
     template <int Dim>

@@ -26,7 +26,8 @@ public:
     static constexpr bool needsW = false;
 
     ArtificialViscosity(Real zeta1, Real zeta2, Real c0, Real h)
-        : linear_(2.0 * zeta1 * c0 * h), quadratic_(2.0 * zeta2 * h * h), eta2_(0.01 * h * h)
+        : linear_(2.0 * zeta1 * c0 * h), quadratic_(2.0 * zeta2 * h * h), eta2_(0.01 * h * h),
+          zeta1_(zeta1), zeta2_(zeta2)
     {
     }
 
@@ -63,11 +64,14 @@ public:
     }
 
     bool active() const { return linear_ > 0 || quadratic_ > 0; }
+    Real zeta1() const { return zeta1_; }
+    Real zeta2() const { return zeta2_; }
 
 private:
     Real linear_;     // zeta1 (c_i + c_j)(h_i + h_j) / 2
     Real quadratic_;  // zeta2 (h_i + h_j)^2 / 2
     Real eta2_;
+    Real zeta1_, zeta2_;
 };
 
 } // namespace sph::terms

@@ -33,4 +33,15 @@ struct RatesWithXsph : Rates<Dim>
     Vec<Dim> xsph = Vec<Dim>::Zero();   // epsilon sum_j 2 m_j (v_j - v_i) / (rho_i + rho_j) W_ij
 };
 
+// Rates of an elastic-solid scene (SolidScene): besides dv/dt, drho/dt and the XSPH correction,
+// the SPH velocity gradient (grad v)^{ab} = dv^a/dx^b summed by VelocityGradient, and the
+// deviatoric stress rate dS/dt that HookeJaumannRate derives from it.
+template <int Dim>
+struct SolidRates : RatesWithXsph<Dim>
+{
+    Tensor<Dim> gradV = Tensor<Dim>::Zero();
+    Tensor<Dim> gradVNormalisation = Tensor<Dim>::Zero();  // sum_j V_j (r_j - r_i) (x) grad_i W_ij
+    Tensor<Dim> dSdt = Tensor<Dim>::Zero();
+};
+
 } // namespace sph::terms

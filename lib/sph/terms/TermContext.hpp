@@ -19,6 +19,7 @@ struct TermContext
     Real c0 = 0;                // reference sound speed
     Vec<Dim> bodyForce = Vec<Dim>::Zero();
     Real kernelAtSpacing = 0;   // W(dx, h), for the artificial stress' phi_ij
+    Real shearModulus = 0;      // elastic solids: mu = E / (2 (1 + nu))
     const io::Dictionary* schemes = nullptr;  // system/sphSchemes
 };
 

@@ -2,10 +2,15 @@
 // (a C++17 fold expression over the pack). A term a scene's Model does not list is not in
 // that scene's binary and costs nothing; W(r) is evaluated only if some listed term needs it.
 //
-// A term provides either or both of
+// A term provides any of
 //   void pair(const FieldView<Dim>&, i, j, const PairGeometry<Dim>&, Rates<Dim>&) const;
 //   void particle(i, Rates<Dim>&) const;        // once per particle, outside the pair loop
-// and declares 'static constexpr bool needsW' if it has pair().
+//   void finish(const Fields&, i, Rates&) const; // once per particle after all pair sums,
+//                                                // with the fields (e.g. the Jaumann stress rate
+//                                                // from the summed velocity gradient)
+// and declares 'static constexpr bool needsW' if it has pair(). The field view may be a
+// scene's extension of FieldView (SolidFieldView adds the stress tensors), the rates an
+// extension of Rates; a term takes the most general types it needs.
 #pragma once
 
 #include "sph/terms/FieldView.hpp"
@@ -31,6 +36,14 @@ template <class T, class = void>
 struct HasParticle : std::false_type {};
 template <class T>
 struct HasParticle<T, std::void_t<decltype(&T::particle)>> : std::true_type {};
+
+template <class T, class F, class R, class = void>
+struct HasFinish : std::false_type {};
+template <class T, class F, class R>
+struct HasFinish<T, F, R,
+                 std::void_t<decltype(std::declval<const T&>().finish(
+                     std::declval<const F&>(), std::size_t(), std::declval<R&>()))>>
+    : std::true_type {};
 
 template <class T>
 constexpr bool needsW()
@@ -58,8 +71,8 @@ public:
     template <class T>
     static constexpr bool has() { return (std::is_same_v<T, Terms> || ...); }
 
-    template <int Dim, class R>
-    void pair(const FieldView<Dim>& f, std::size_t i, std::size_t j, const PairGeometry<Dim>& g,
+    template <class F, int Dim, class R>
+    void pair(const F& f, std::size_t i, std::size_t j, const PairGeometry<Dim>& g,
               R& rates) const
     {
         std::apply(
@@ -73,6 +86,13 @@ public:
     void particle(std::size_t i, R& rates) const
     {
         std::apply([&](const auto&... term) { (particleOne(term, i, rates), ...); }, terms_);
+    }
+
+    // After the pair loop of particle i: the terms that finish a particle from its sums.
+    template <class F, class R>
+    void finish(const F& f, std::size_t i, R& rates) const
+    {
+        std::apply([&](const auto&... term) { (finishOne(term, f, i, rates), ...); }, terms_);
     }
 
     template <class T>
@@ -89,8 +109,8 @@ public:
     }
 
 private:
-    template <class T, int Dim, class R>
-    static void pairOne(const T& term, const FieldView<Dim>& f, std::size_t i, std::size_t j,
+    template <class T, class F, int Dim, class R>
+    static void pairOne(const T& term, const F& f, std::size_t i, std::size_t j,
                         const PairGeometry<Dim>& g, R& rates)
     {
         if constexpr (detail::HasPair<T>::value) term.pair(f, i, j, g, rates);
@@ -100,6 +120,12 @@ private:
     static void particleOne(const T& term, std::size_t i, R& rates)
     {
         if constexpr (detail::HasParticle<T>::value) term.particle(i, rates);
+    }
+
+    template <class T, class F, class R>
+    static void finishOne(const T& term, const F& f, std::size_t i, R& rates)
+    {
+        if constexpr (detail::HasFinish<T, F, R>::value) term.finish(f, i, rates);
     }
 
     std::tuple<Terms...> terms_;

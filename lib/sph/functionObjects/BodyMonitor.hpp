@@ -1,0 +1,154 @@
+// BodyMonitor: the motion and integrity of each body of a solid scene (the two rings), one row
+// per call in <case>/postProcessing/bodies.csv:
+//   per body b:  xb, yb          centre of mass
+//                Uxb, Uyb        velocity of the centre of mass
+//                clustersb       connected clusters of the body's particles, two particles being
+//                                connected when closer than 'linkDistance' (1.5 dx): 1 while the
+//                                body is intact; fracture or tensile clumping splits it (issue 5)
+//                largestb        share of the body's particles in its largest cluster
+//   minGap       smallest distance between particles of different bodies, capped at
+//                'contactRange' (the kernel support 2h: a value of 2h means the bodies do not
+//                interact; below it they are in contact)
+// Clusters by union-find over a cell list of cell size linkDistance (O(N)).
+#pragma once
+
+#include "sph/io/CsvWriter.hpp"
+#include "sph/neighbour/CellList.hpp"
+#include "sph/neighbour/Domain.hpp"
+#include "sph/particles/ParticleSet.hpp"
+
+#include <algorithm>
+#include <limits>
+#include <numeric>
+#include <string>
+#include <vector>
+
+namespace sph::functionObjects
+{
+
+struct BodyState
+{
+    Vec<2> centre = Vec<2>::Zero(), velocity = Vec<2>::Zero();
+    int clusters = 0;
+    Real largestShare = 0;
+};
+
+class BodyClusters
+{
+public:
+    // Clusters per body (bodies 0 .. nBodies-1) and the smallest distance between bodies.
+    static std::vector<BodyState> measure(const ParticleSet<2>& ps, const std::vector<int>& body,
+                                          int nBodies, Real linkDistance, Real contactRange,
+                                          Real& minGap)
+    {
+        const std::size_t n = ps.realCount();
+        std::vector<BodyState> out(nBodies);
+        std::vector<Real> mass(nBodies, 0.0);
+        for (std::size_t i = 0; i < n; ++i)
+        {
+            const int b = body[i];
+            mass[b] += ps.m[i];
+            out[b].centre += ps.m[i] * ps.x[i];
+            out[b].velocity += ps.m[i] * ps.v[i];
+        }
+        for (int b = 0; b < nBodies; ++b)
+            if (mass[b] > 0)
+            {
+                out[b].centre /= mass[b];
+                out[b].velocity /= mass[b];
+            }
+
+        std::vector<std::size_t> parent(n);
+        std::iota(parent.begin(), parent.end(), 0);
+        const auto find = [&](std::size_t a) {
+            while (parent[a] != a) a = parent[a] = parent[parent[a]];
+            return a;
+        };
+        Domain<2> free;  // no periodic axes
+        CellList<2> cells;
+        const Real range = std::max(linkDistance, contactRange);
+        cells.build(ps.x, n, free, range);
+        const Real link2 = linkDistance * linkDistance, range2 = range * range;
+        Real gap2 = contactRange * contactRange;
+        for (std::size_t c = 0; c < cells.cellCount(); ++c)
+            for (std::size_t k = cells.cellStart(c); k < cells.cellStart(c + 1); ++k)
+            {
+                const std::size_t i = cells.sortedIndex()[k];
+                cells.forEachCandidate(c, [&](std::size_t j) {
+                    if (j <= i) return;
+                    const Real r2 = (ps.x[i] - ps.x[j]).squaredNorm();
+                    if (r2 >= range2) return;
+                    if (body[i] != body[j])
+                    {
+                        gap2 = std::min(gap2, r2);
+                        return;
+                    }
+                    if (r2 >= link2) return;
+                    const std::size_t a = find(i), b = find(j);
+                    if (a != b) parent[std::max(a, b)] = std::min(a, b);
+                });
+            }
+        minGap = std::sqrt(gap2);
+
+        std::vector<std::size_t> size(n, 0);
+        std::vector<std::size_t> count(nBodies, 0);
+        for (std::size_t i = 0; i < n; ++i)
+        {
+            ++size[find(i)];
+            ++count[body[i]];
+        }
+        for (std::size_t i = 0; i < n; ++i)
+            if (find(i) == i)
+            {
+                auto& s = out[body[i]];
+                ++s.clusters;
+                s.largestShare = std::max(s.largestShare, Real(size[i]) / Real(count[body[i]]));
+            }
+        return out;
+    }
+};
+
+class BodyMonitor
+{
+public:
+    BodyMonitor(const std::filesystem::path& caseDir, int nBodies, Real linkDistance,
+                Real contactRange)
+        : csv_(caseDir / "postProcessing" / "bodies.csv", columns(nBodies)), nBodies_(nBodies),
+          link_(linkDistance), contact_(contactRange)
+    {
+    }
+
+    // Returns the measured state (for the log and for gates).
+    std::vector<BodyState> write(const ParticleSet<2>& ps, const std::vector<int>& body, Real time)
+    {
+        Real gap = 0;
+        const auto s = BodyClusters::measure(ps, body, nBodies_, link_, contact_, gap);
+        std::vector<double> row{time};
+        for (const auto& b : s)
+            row.insert(row.end(), {b.centre[0], b.centre[1], b.velocity[0], b.velocity[1],
+                                   double(b.clusters), b.largestShare});
+        row.push_back(gap);
+        csv_.row(row);
+        lastGap_ = gap;
+        return s;
+    }
+    Real lastGap() const { return lastGap_; }
+
+private:
+    static std::vector<std::string> columns(int nBodies)
+    {
+        std::vector<std::string> c{"time"};
+        for (int b = 0; b < nBodies; ++b)
+            for (const char* q : {"x", "y", "Ux", "Uy", "clusters", "largest"})
+                c.push_back(q + std::to_string(b));
+        c.push_back("minGap");
+        return c;
+    }
+
+    io::CsvWriter csv_;
+    int nBodies_;
+    Real link_, contact_;
+    Real lastGap_ = 0;
+};
+
+} // namespace sph::functionObjects

@@ -1,0 +1,143 @@
+// SolidRunSettings: what every elastic-solid application reads the same way: system/controlDict,
+// system/sphSchemes (checked against the Model; smoothingLengthRatio, reorderInterval,
+// densityBand and each term's own entries) and the material, constant/solidProperties
+// (solid/ElasticMaterial). runSolidScene: the run tail the solid applications share.
+//
+// Usage (system/sphSchemes, besides the scheme words and the terms' entries):
+//   smoothingLengthRatio 1.3;       // h / dx, [1, 3]
+//   reorderInterval      100;       // steps between re-sorting particles by cell
+//   densityBand          (0.5 1.5); // blow-up guard: allowed rho / rho0
+#pragma once
+
+#include "sph/functionObjects/SolidEnergyMonitor.hpp"
+#include "sph/io/CaseFiles.hpp"
+#include "sph/io/RunControl.hpp"
+#include "sph/io/VtpWriter.hpp"
+#include "sph/scene/ModelCheck.hpp"
+#include "sph/scene/TimeLoop.hpp"
+#include "sph/solid/ElasticMaterial.hpp"
+#include "sph/terms/ArtificialViscosity.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <functional>
+#include <iostream>
+#include <string>
+
+namespace sph::setups
+{
+
+struct SolidRunSettings
+{
+    io::RunControl control;
+    const io::Dictionary* schemes = nullptr;
+    Real hOverDx = 1.3;
+    long reorderInterval = 100;
+    Vec<2> densityBand = Vec<2>(0.5, 1.5);
+    solid::ElasticMaterial material;
+
+    template <class Model>
+    static SolidRunSettings read(io::CaseFiles& files, const std::string& program)
+    {
+        SolidRunSettings s;
+        s.control = io::RunControl::read(files.dict("system/controlDict"), program);
+        const auto& schemes = files.dict("system/sphSchemes");
+        s.schemes = &schemes;
+        checkModelSchemes<Model>(schemes, program);
+        if (schemes.found("smoothingLengthRatio"))
+            s.hOverDx = schemes.getInRange("smoothingLengthRatio", 1.0, 3.0);
+        if (schemes.found("reorderInterval"))
+            s.reorderInterval = static_cast<long>(schemes.getInRange("reorderInterval", 1, 1e9));
+        s.densityBand = schemes.getOrDefault<Vec<2>>("densityBand", s.densityBand);
+        if (!(s.densityBand[0] > 0 && s.densityBand[0] < 1 && s.densityBand[1] > 1))
+            schemes.fatal("densityBand", "densityBand (low high) is relative to rho0 and needs "
+                                         "0 < low < 1 < high");
+        s.material = solid::ElasticMaterial::read(files.dict("constant/solidProperties"));
+        return s;
+    }
+
+    // The context the terms build themselves from.
+    template <class Kernel>
+    terms::TermContext<2> termContext(Real dx, const Kernel& kernel) const
+    {
+        terms::TermContext<2> c;
+        c.h = kernel.h();
+        c.dx = dx;
+        c.rho0 = material.rho0;
+        c.c0 = material.c0();
+        c.kernelAtSpacing = kernel.value(dx);
+        c.shearModulus = material.shearModulus();
+        c.schemes = schemes;
+        return c;
+    }
+
+    // Stability limits: the acoustic limit with the longitudinal wave speed (the fastest signal
+    // of the solid) and Monaghan's artificial-viscosity limit for the case's zeta1, zeta2.
+    template <class Terms>
+    TimeStepLimits limits(Real h, const Terms& terms) const
+    {
+        TimeStepLimits l{h, material.longitudinalSpeed(), 0.0, 0.0};
+        if constexpr (Terms::template has<terms::ArtificialViscosity>())
+        {
+            const auto& av = terms.template get<terms::ArtificialViscosity>();
+            l.avZeta1 = av.zeta1();
+            l.avZeta2 = av.zeta2();
+        }
+        return l;
+    }
+};
+
+// The .vtp point arrays of a solid: stress components (sigma = -p I + S, plane strain sigma_zz =
+// -p - (S_xx + S_yy)), von Mises stress sqrt(3/2 S:S), and the body label under 'bodyName'.
+template <class Scene>
+std::vector<io::PointArray> solidArrays(const Scene& scene, const std::string& bodyName)
+{
+    const auto& ps = scene.particles();
+    const std::size_t n = ps.realCount();
+    io::PointArray xx{"sigmaXX", 1, {}}, yy{"sigmaYY", 1, {}}, xy{"sigmaXY", 1, {}},
+        zz{"sigmaZZ", 1, {}}, vm{"vonMises", 1, {}}, body{bodyName, 1, {}};
+    for (auto* a : {&xx, &yy, &xy, &zz, &vm, &body}) a->values.resize(n);
+    const auto& S = scene.deviatoricStress();
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        const auto sigma = scene.stress(i);
+        xx.values[i] = sigma(0, 0);
+        yy.values[i] = sigma(1, 1);
+        xy.values[i] = sigma(0, 1);
+        zz.values[i] = -ps.p[i] - S[i].trace();
+        vm.values[i] = std::sqrt(1.5 * scene.deviatoricSquared(i));
+        body.values[i] = scene.body()[i];
+    }
+    return {xx, yy, xy, zz, vm, body};
+}
+
+// Run a built solid scene to endTime (or until 'stop' answers a reason): .vtp/.pvd output with
+// the stress arrays, the energy monitor every step, the blow-up guard, re-sorting by cell;
+// 'extraMonitor' (may be empty) is called after each step with time, step and the energies.
+template <class Model, class Scene>
+void runSolidScene(Scene& scene, const SolidRunSettings& settings, io::CaseFiles& files,
+                   const TimeStepLimits& limits, const std::string& bodyName,
+                   const std::function<void(Real, long, const functionObjects::SolidEnergy&)>& extraMonitor,
+                   const std::function<std::string()>& stop = {})
+{
+    io::VtpWriter writer(files.dir(), files.name());
+    functionObjects::SolidEnergyMonitor energy(files.dir(), settings.material.shearModulus());
+    BlowUpGuard<2> guard(settings.densityBand[0] * settings.material.rho0,
+                         settings.densityBand[1] * settings.material.rho0);
+    TimeLoop<Scene, typename Model::Integrator> loop(scene, settings.control, limits, guard,
+                                                     writer, files.dir(), std::cout);
+    const auto e0 = energy.write(scene, 0.0, 0, 0.0);
+    if (extraMonitor) extraMonitor(0.0, 0, e0);
+    loop.extraArrays = [&]() { return solidArrays(scene, bodyName); };
+    loop.afterStep = [&](Real t, long step, Real dt) {
+        const auto e = energy.write(scene, t, step, dt);
+        if (extraMonitor) extraMonitor(t, step, e);
+        if (step % settings.reorderInterval == 0) scene.sortByCell();
+    };
+    if (stop) loop.stopRequested = stop;
+    loop.run();
+    std::printf("Wrote %zu time(s) to %s.pvd\n", writer.written().size(),
+                (files.dir() / files.name()).string().c_str());
+}
+
+} // namespace sph::setups

@@ -1,0 +1,37 @@
+// SolidMomentum: the elastic solid's equation of motion, seed paper eq. (9) (eq. 15 without the
+// stabilising terms, which are their own classes),
+//   dv_i^a/dt = sum_j m_j (sigma_i^{ab} / rho_i^2 + sigma_j^{ab} / rho_j^2) dW_ij/dx_i^b,
+// sigma = -p I + S (eq. 10). For sigma = -p I this is the fluid's pressure term (5) exactly:
+// compression (p > 0) repels, tension (sigma > 0 along r_ij) attracts (tested). The pair sum is
+// antisymmetric in i, j, so linear momentum is conserved to round-off; with a non-isotropic
+// sigma the pair force is not central, so angular momentum is conserved only approximately
+// (Gray, Monaghan & Swift 2001; measured in validation/ringCollision).
+//
+// Usage: always on in a solid Model (no dictionary entry).
+#pragma once
+
+#include "sph/terms/PairGeometry.hpp"
+#include "sph/terms/SolidFieldView.hpp"
+#include "sph/terms/TermContext.hpp"
+
+namespace sph::terms
+{
+
+class SolidMomentum
+{
+public:
+    static constexpr const char* name = "solidMomentum";
+    static constexpr bool needsW = false;
+
+    template <int Dim>
+    static SolidMomentum fromCase(const TermContext<Dim>&) { return {}; }
+
+    template <int Dim>
+    void pair(const SolidFieldView<Dim>& f, std::size_t i, std::size_t j,
+              const PairGeometry<Dim>& g, Rates<Dim>& rates) const
+    {
+        rates.dvdt.noalias() += f.m[j] * ((f.stressRho2[i] + f.stressRho2[j]) * g.gradW);
+    }
+};
+
+} // namespace sph::terms

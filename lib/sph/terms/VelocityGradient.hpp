@@ -1,0 +1,70 @@
+// VelocityGradient: the SPH velocity gradient the solid's stress rate needs (seed paper §2.2;
+// Gray, Monaghan & Swift 2001, eq. 2.13),
+//   (grad v)_i^{ab} = dv^a/dx^b |_i = sum_j (m_j / rho_j) (v_j^a - v_i^a) dW_ij/dx_i^b.
+// The (v_j - v_i) form gives zero for a uniform velocity (rigid translation: no strain), also at
+// a free surface; for a linear field it returns L B_i with the kernel's normalisation
+//   B_i = sum_j (m_j / rho_j) (r_j - r_i) (x) grad_i W_ij,
+// which is close to I inside a lattice but falls to about half of it in the direction normal to
+// a free surface: there the standard form underestimates the strain rate, and a plate in bending,
+// whose largest strains are at its surfaces, comes out too soft (measured in
+// validation/oscillatingPlate). 'corrected' multiplies by B_i^{-1} (Bonet & Lok 1999,
+// Randles & Libersky 1996), exact for any linear velocity field, also at surfaces (tested); it
+// falls back to the standard form where B_i is near singular (|det B_i| < 0.05: a particle with
+// too few neighbours to span the plane). Only the strain and rotation rates change: the momentum
+// equation, and so the conservation of linear momentum, is untouched.
+// Fixed (clamp) neighbours take part with their own (zero) velocity, which is how a clamp holds
+// a plate. The finish stage must run before HookeJaumannRate's (list it first in the Model).
+//
+// Usage (system/sphSchemes):  velocityGradient standard;   // the seed's (default); or corrected
+#pragma once
+
+#include "sph/terms/FieldView.hpp"
+#include "sph/terms/PairGeometry.hpp"
+#include "sph/terms/TermContext.hpp"
+
+#include <cmath>
+
+namespace sph::terms
+{
+
+class VelocityGradient
+{
+public:
+    static constexpr const char* name = "velocityGradient";
+    static constexpr bool needsW = false;
+
+    explicit VelocityGradient(bool corrected = false) : corrected_(corrected) {}
+
+    template <int Dim>
+    static VelocityGradient fromCase(const TermContext<Dim>& c)
+    {
+        bool corrected = false;
+        if (c.schemes && c.schemes->found("velocityGradient"))
+            corrected = c.schemes->getWord("velocityGradient", {"standard", "corrected"}) == "corrected";
+        return VelocityGradient(corrected);
+    }
+
+    template <int Dim>
+    void pair(const FieldView<Dim>& f, std::size_t i, std::size_t j, const PairGeometry<Dim>& g,
+              SolidRates<Dim>& rates) const
+    {
+        const Real Vj = f.m[j] / f.rho[j];
+        rates.gradV.noalias() += Vj * ((f.v[j] - f.v[i]) * g.gradW.transpose());
+        if (corrected_) rates.gradVNormalisation.noalias() -= Vj * (g.rij * g.gradW.transpose());
+    }
+
+    template <class F, int Dim>
+    void finish(const F&, std::size_t, SolidRates<Dim>& rates) const
+    {
+        if (!corrected_) return;
+        const Real det = rates.gradVNormalisation.determinant();
+        if (std::abs(det) > 0.05) rates.gradV = rates.gradV * rates.gradVNormalisation.inverse();
+    }
+
+    bool corrected() const { return corrected_; }
+
+private:
+    bool corrected_;
+};
+
+} // namespace sph::terms
