@@ -18,7 +18,8 @@ endforeach()
 # Smoke: every tutorial for a short physical time (its own dictionaries otherwise unchanged).
 set(SPH_TEST_WORK ${CMAKE_BINARY_DIR}/testRuns)
 # name:physical time of the smoke run
-foreach(entry couette:0.2 poiseuille:0.2 damBreak:0.002 damBreakClosedTank:0.005)
+foreach(entry couette:0.2 poiseuille:0.2 damBreak:0.002 damBreakClosedTank:0.005
+              ringCollision:2e-6 oscillatingPlate:0.002)
     string(REPLACE ":" ";" parts ${entry})
     list(GET parts 0 tutorial)
     list(GET parts 1 smokeEnd)
@@ -50,3 +51,9 @@ set_tests_properties(validation_editedCases PROPERTIES
 add_test(NAME validation_damBreak COMMAND ${PROJECT_SOURCE_DIR}/validation/damBreak/Allrun 50)
 set_tests_properties(validation_damBreak PROPERTIES
                      LABELS validation ENVIRONMENT "SPH_BIN=${CMAKE_BINARY_DIR}/bin" TIMEOUT 1500)
+# Elastic solids (issue 5): the coarse ring collision (dx = 2 mm: intact rebound, momentum) and
+# the coarse plate (H/dx = 5: period against the committed study figure; error reported).
+add_test(NAME validation_ringCollision COMMAND ${PROJECT_SOURCE_DIR}/validation/ringCollision/Allrun coarse)
+add_test(NAME validation_oscillatingPlate COMMAND ${PROJECT_SOURCE_DIR}/validation/oscillatingPlate/Allrun 5)
+set_tests_properties(validation_ringCollision validation_oscillatingPlate PROPERTIES
+                     LABELS validation ENVIRONMENT "SPH_BIN=${CMAKE_BINARY_DIR}/bin;OMP_NUM_THREADS=1" TIMEOUT 600)

@@ -81,6 +81,34 @@ check viscosityMisspelt damBreak $S "unknown keyword 'zeta3'" "sed -i 's/^artifi
 check ghostsNotInDamBreak damBreak $S "compiled with wallModel boundaryParticles" "sed -i 's/^wallModel .*/wallModel ghostParticles;/' $S"
 check xsphNotInChannel poiseuille $S "compiled without xsph" "echo 'xsph 0.5;' >> $S"
 
+# Elastic solids (rings, plate).
+R=constant/ringProperties M=constant/solidProperties P=constant/plateProperties
+check poissonHalf ringCollision $M "must be below 0.5" "sed -i 's/^nu .*/nu 0.5;/' $M"
+check poissonAbove ringCollision $M "must be below 0.5" "sed -i 's/^nu .*/nu 0.7;/' $M"
+check poissonNegative oscillatingPlate $M "is negative" "sed -i 's/^nu .*/nu -0.2;/' $M"
+check youngNegative ringCollision $M "'E' must be positive" "sed -i 's/^E .*/E -1e7;/' $M"
+check solidMisspelt ringCollision $M "unknown keyword 'poisson'.*Valid" "sed -i 's/^nu /poisson /' $M"
+check ringsOverlap ringCollision $R "the rings overlap" "sed -i 's/^gap .*/gap -0.001;/' $R"
+check ringsTouch ringCollision $R "the rings touch" "sed -i 's/^gap .*/gap 0;/' $R"
+check ringRadiiSwapped ringCollision $R "must be larger than innerRadius" "sed -i 's/^outerRadius .*/outerRadius 0.02;/' $R"
+check ringNegativeRadius ringCollision $R "'innerRadius' must be positive" "sed -i 's/^innerRadius .*/innerRadius -0.03;/' $R"
+check ringNegativeDx ringCollision $R "'dx' must be positive" "sed -i 's/^dx .*/dx -0.001;/' $R"
+check ringMisspelt ringCollision $R "unknown keyword 'outerRadious'.*did you mean 'outerRadius'" "sed -i 's/^outerRadius /outerRadious /' $R"
+check ringWallNotWhole ringCollision $R "whole number of particle spacings" "sed -i 's/^dx .*/dx 0.0015;/' $R"
+check ringTooFewLayers ringCollision $R "at least 3 are needed" "sed -i 's/^dx .*/dx 0.005;/' $R"
+check ringSupersonic ringCollision $R "must be below 1" "sed -i 's/^machNumber .*/machNumber 1.2;/' $R"
+check solidWallModel ringCollision $S "compiled with wallModel none" "sed -i 's/^wallModel .*/wallModel ghostParticles;/' $S"
+check solidViscosityTerm ringCollision $S "compiled without viscosity" "echo 'viscosity Morris;' >> $S"
+check solidStressMisspelt ringCollision $S "unknown keyword 'eps'" "sed -i 's/^artificialStress .*/artificialStress { eps 0.3; n 4; }/' $S"
+check velocityGradientWord ringCollision $S "Valid: \(standard corrected\)" "echo 'velocityGradient exact;' >> $S"
+check velocityGradientInFluid couette $S "no velocity gradient" "echo 'velocityGradient corrected;' >> $S"
+check plateThick oscillatingPlate $P "not a thin plate" "sed -i 's/^thickness .*/thickness 0.06;/' $P"
+check plateShortClamp oscillatingPlate $P "shorter than the kernel support" "sed -i 's/^clampLength .*/clampLength 0.002;/' $P"
+check plateFewLayers oscillatingPlate $P "at least 4 are needed" "sed -i 's/^dx .*/dx 0.01;/' $P"
+check plateVf oscillatingPlate $P "must be <= 0.5" "sed -i 's/^Vf .*/Vf 0.9;/' $P"
+check plateNegativeLength oscillatingPlate $P "'length' must be positive" "sed -i 's/^length .*/length -0.2;/' $P"
+check plateMisspelt oscillatingPlate $P "unknown keyword 'lenght'.*did you mean 'length'" "sed -i 's/^length /lenght /' $P"
+
 # Command-line errors.
 out=$("$bin/couetteSPH" -case "$work/doesNotExist" 2>&1); code=$?
 if [ $code -eq 1 ] && echo "$out" | grep -q "does not exist"; then echo "ok   missingCase"; pass=$((pass + 1)); else echo "FAIL missingCase ($code)"; fail=$((fail + 1)); fi

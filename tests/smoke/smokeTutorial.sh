@@ -21,5 +21,5 @@ for f in $(grep -o 'file="[^"]*"' "$pvd" | cut -d'"' -f2); do
     n=$((n + 1))
 done
 [ $n -ge 2 ] || { echo "FAIL: $pvd lists $n files"; exit 1; }
-[ -s postProcessing/fluidMonitor.csv ] || { echo "FAIL: no monitor CSV"; exit 1; }
+[ -s postProcessing/fluidMonitor.csv ] || [ -s postProcessing/solidEnergy.csv ] || { echo "FAIL: no monitor CSV"; exit 1; }
 echo "smoke $name: $app ran to t = $end, wrote $n time(s): OK"

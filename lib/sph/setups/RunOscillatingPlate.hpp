@@ -5,7 +5,8 @@
 // of the last column, x > L - dx) every step, and measure the period:
 //   the tip starts at y = 0 moving up; its first downward zero crossing is at T/2 and the
 //   following upward one at T (linear interpolation between steps). The run stops one tenth of
-//   a theoretical period after that upward crossing, or at endTime.
+//   a theoretical period after that upward crossing, or at endTime; with endTime >= 1.1 T_theory
+//   and no period measured the run fails (exit 1).
 // Then it logs and writes postProcessing/plateSummary.csv: periodTheory, periodSPH (full cycle),
 // periodFromHalf (2 x the first crossing), relativeError = periodSPH / periodTheory - 1,
 // tipAmplitude (largest |tip displacement|), energyLoss (1 - E(end) / E0).
@@ -121,7 +122,9 @@ int runOscillatingPlate(int argc, char** argv, const std::string& program,
                       "relativeError,%.9g\ntipAmplitude,%.9g\nenergyLoss,%.9g\nHoverDx,%d\n",
                       Ttheory, tFull, 2 * tHalf, err, amplitude, 1.0 - Eend / E0, plate.ny);
         io::VtpWriter::writeFileAtomically(files.dir() / "postProcessing" / "plateSummary.csv", text);
-        if (tFull < 0)
+        // A run long enough to measure the period must have measured it (a shortened run, e.g.
+        // the smoke test, only notes it).
+        if (tFull < 0 && settings.control.endTime >= 1.1 * Ttheory)
             throw FatalError("the tip did not complete a period before endTime = " +
                              str(settings.control.endTime) + " s (theory: " + str(Ttheory) +
                              " s); raise endTime in system/controlDict");
