@@ -5,3 +5,6 @@ set_target_properties(channelCompare PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE
 add_executable(hillCompare hillCompare/hillCompare.cpp)
 target_link_libraries(hillCompare PRIVATE sph)
 set_target_properties(hillCompare PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+add_executable(vtpToCsv vtpToCsv/vtpToCsv.cpp)
+target_link_libraries(vtpToCsv PRIVATE sph)
+set_target_properties(vtpToCsv PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
