@@ -5,14 +5,17 @@
 // per case in system/sphSchemes; density diffusion, not in the seed, damps the acoustic noise
 // of the start without the shear viscosity artificial viscosity adds), the controlled body force
 // that drives the flow, fixed boundary particles on the curved hill wall and the flat top
-// (§4.2), predictor-corrector time integration. No artificial stress: the background pressure
-// keeps the fluid out of tension.
+// (§4.2), predictor-corrector time integration, and the fluid artificial stress (18, 19, 21)
+// for the tension over the crest where the pressure dips below zero without a background
+// pressure (a background pressure keeps the fluid out of tension but, measured, makes the
+// particle lattice resist shear: validation/periodicHill/README.md).
 #pragma once
 
 #include "sph/boundary/BoundaryParticles.hpp"
 #include "sph/eos/Tait.hpp"
 #include "sph/integrators/PredictorCorrector.hpp"
 #include "sph/kernels/CubicSpline.hpp"
+#include "sph/terms/ArtificialStress.hpp"
 #include "sph/terms/ArtificialViscosity.hpp"
 #include "sph/terms/BodyForce.hpp"
 #include "sph/terms/ContinuityEquation.hpp"
@@ -32,6 +35,7 @@ struct PeriodicHillModel
                                        sph::terms::PressureGradient,
                                        sph::terms::MorrisViscosity,
                                        sph::terms::ArtificialViscosity,
+                                       sph::terms::ArtificialStress,
                                        sph::terms::XsphCorrection,
                                        sph::terms::BodyForce<dim>>;
     using Boundary = sph::boundary::BoundaryParticles<dim>;
