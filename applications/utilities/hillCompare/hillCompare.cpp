@@ -17,6 +17,7 @@
 #include "sph/io/CaseFiles.hpp"
 #include "sph/io/CsvTable.hpp"
 #include "sph/io/CsvWriter.hpp"
+#include "sph/functionObjects/PeriodicHillSampler.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -204,8 +205,10 @@ int main(int argc, char** argv)
         if (std::isnan(refSep))
             throw FatalError((reference / "summary.csv").string() + ": no row for Re " + reName +
                              " on mesh " + mesh);
-        const io::CsvTable sep(sampleDir / "separation.csv");
-        const double sphSep = sep.column("separationXh").at(0), sphRea = sep.column("reattachmentXh").at(0);
+        // From the near-wall velocity itself, by the sampler's own rule (findSeparation).
+        const io::CsvTable wall(sampleDir / "lowerWall.csv");
+        const auto points = functionObjects::findSeparation(wall.column("xh"), wall.column("ut"));
+        const double sphSep = points.separation.value_or(NAN), sphRea = points.reattachment.value_or(NAN);
         const double sepErr = std::abs(sphSep - refSep);
         const double reaErr = std::abs(sphRea - refRea) / refRea;
 

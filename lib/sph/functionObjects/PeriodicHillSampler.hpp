@@ -36,22 +36,25 @@ struct SeparationPoints
     std::optional<Real> separation, reattachment;  // in units of h
 };
 
-// Separation: the first + to - sign change of the near-wall velocity downstream of the crest;
-// reattachment: the next - to + change. 'xh' ascending over one period from the crest.
+// The primary recirculation bubble: separation is the first + to - sign change of the near-wall
+// velocity downstream of the crest, reattachment the last - to + change, after which the flow
+// stays attached up to the next crest. (Taking the last, not the next, change keeps sampling
+// noise where the velocity inside the bubble is close to 0 from ending the bubble early.)
+// 'xh' ascending over one period from the crest.
 inline SeparationPoints findSeparation(const std::vector<Real>& xh, const std::vector<Real>& ut)
 {
     SeparationPoints s;
     const auto crossing = [&](std::size_t k) {
         return xh[k] + (xh[k + 1] - xh[k]) * ut[k] / (ut[k] - ut[k + 1]);
     };
-    std::size_t k = 0;
-    for (; k + 1 < xh.size(); ++k)
-        if (ut[k] > 0 && ut[k + 1] <= 0)
+    std::size_t first = 0;
+    for (; first + 1 < xh.size(); ++first)
+        if (ut[first] > 0 && ut[first + 1] <= 0)
         {
-            s.separation = crossing(k);
+            s.separation = crossing(first);
             break;
         }
-    for (++k; s.separation && k + 1 < xh.size(); ++k)
+    for (std::size_t k = xh.size() - 1; s.separation && k-- > first + 1;)
         if (ut[k] < 0 && ut[k + 1] >= 0)
         {
             s.reattachment = crossing(k);

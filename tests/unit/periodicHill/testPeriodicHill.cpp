@@ -193,6 +193,12 @@ BOOST_AUTO_TEST_CASE(separation_and_reattachment_are_the_sign_changes)
     BOOST_TEST(*s.reattachment == 7.0, boost::test_tools::tolerance(0.01));
     const auto none = functionObjects::findSeparation(x, std::vector<double>(90, 1.0));
     BOOST_TEST(!none.separation);
+    // Noise inside the bubble (a brief positive blip at x = 4) does not end it there.
+    auto noisy = u;
+    noisy[39] = 0.01;
+    const auto n = functionObjects::findSeparation(x, noisy);
+    BOOST_REQUIRE(n.reattachment);
+    BOOST_TEST(*n.reattachment == 7.0, boost::test_tools::tolerance(0.01));
 }
 
 BOOST_AUTO_TEST_CASE(csv_table_names_file_and_line_of_a_bad_field)
