@@ -1,8 +1,9 @@
 // SteadyState: decides that a driven flow has stopped changing. Over the trailing window of
-// length 'window' (default one flow-through time L / U_b) every sample of the bulk velocity must
-// lie within 'bulkTolerance' of its target, and the driving force and the kinetic energy must
-// each vary by less than 'forceTolerance' and 'energyTolerance' of their window means. The
-// criterion is stated in the case and printed in the log when it fires.
+// length 'window' (default one flow-through time L / U_b) the mean bulk velocity must lie within
+// 'bulkTolerance' of its target, and the means of the driving force and of the kinetic energy
+// over the window's second half may differ from those over its first half by no more than
+// 'forceTolerance' and 'energyTolerance' of the window mean. The criterion is stated in the case
+// and printed in the log when it fires.
 //
 // Usage (constant/periodicHillProperties):
 //   steadyState { window 9; bulkTolerance 0.01; forceTolerance 0.01; energyTolerance 0.005; }
@@ -42,29 +43,32 @@ public:
         samples_.push_back({time, bulk, force, kineticEnergy});
         while (samples_.size() > 2 && samples_[1].time <= time - c_.window) samples_.pop_front();
         if (samples_.front().time > time - c_.window || samples_.size() < 10) return "";
-        Real bulkDev = 0;
-        Real fMin = samples_.front().force, fMax = fMin, fSum = 0;
-        Real eMin = samples_.front().energy, eMax = eMin, eSum = 0;
+        // Means over the two halves of the window: the trend, not the step-to-step noise (the
+        // force's proportional part follows the bulk velocity's particle noise, a few per cent).
+        const Real middle = time - 0.5 * c_.window;
+        Sample first{0, 0, 0, 0}, second{0, 0, 0, 0};
+        int n1 = 0, n2 = 0;
         for (const auto& s : samples_)
         {
-            bulkDev = std::max(bulkDev, std::abs(s.bulk - target_) / target_);
-            fMin = std::min(fMin, s.force);
-            fMax = std::max(fMax, s.force);
-            fSum += s.force;
-            eMin = std::min(eMin, s.energy);
-            eMax = std::max(eMax, s.energy);
-            eSum += s.energy;
+            Sample& half = s.time < middle ? first : second;
+            (s.time < middle ? n1 : n2) += 1;
+            half.bulk += s.bulk;
+            half.force += s.force;
+            half.energy += s.energy;
         }
-        const Real n = Real(samples_.size());
-        const Real fVar = (fMax - fMin) / std::abs(fSum / n);
-        const Real eVar = (eMax - eMin) / std::abs(eSum / n);
+        if (n1 == 0 || n2 == 0) return "";
+        const Real bulkDev = std::abs((first.bulk + second.bulk) / (n1 + n2) - target_) / target_;
+        const Real fMean = (first.force + second.force) / (n1 + n2);
+        const Real eMean = (first.energy + second.energy) / (n1 + n2);
+        const Real fVar = std::abs(second.force / n2 - first.force / n1) / std::abs(fMean);
+        const Real eVar = std::abs(second.energy / n2 - first.energy / n1) / std::abs(eMean);
         if (bulkDev > c_.bulkTolerance || fVar > c_.forceTolerance || eVar > c_.energyTolerance)
             return "";
-        return "steady state: over the last " + str(c_.window) + " s the bulk velocity stayed within " +
+        return "steady state: over the last " + str(c_.window) + " s the mean bulk velocity is within " +
                str(100 * bulkDev) + "% of its target (allowed " + str(100 * c_.bulkTolerance) +
-               "%), the force varied by " + str(100 * fVar) + "% (allowed " +
-               str(100 * c_.forceTolerance) + "%) and the kinetic energy by " + str(100 * eVar) +
-               "% (allowed " + str(100 * c_.energyTolerance) + "%)";
+               "%), and between the window's halves the mean force changed by " + str(100 * fVar) +
+               "% (allowed " + str(100 * c_.forceTolerance) + "%) and the mean kinetic energy by " +
+               str(100 * eVar) + "% (allowed " + str(100 * c_.energyTolerance) + "%)";
     }
 
 private:

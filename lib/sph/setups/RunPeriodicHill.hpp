@@ -165,7 +165,7 @@ int runPeriodicHill(int argc, char** argv, const std::string& program, const std
                     run.controllerTimeScale, force0,
                     hill.hill.flat() ? " (lowerWall flat: the exact steady force of the plane channel)" : "");
         if (run.steady)
-            std::printf("Steady  : stop when over %g s the crest bulk velocity stays within %g%% of "
+            std::printf("Steady  : stop when over %g s the bulk velocity stays within %g%% of "
                         "U_b and force and kinetic energy vary by < %g%% and < %g%%\n",
                         run.steady->window, 100 * run.steady->bulkTolerance,
                         100 * run.steady->forceTolerance, 100 * run.steady->energyTolerance);
@@ -216,9 +216,13 @@ int runPeriodicHill(int argc, char** argv, const std::string& program, const std
             for (std::size_t i = 0; i < ps.realCount(); ++i)
                 behind += ps.type[i] == static_cast<int>(ParticleType::Fluid) &&
                           scene.boundary().crossed(ps.x[i]);
-            history.row({t, double(step), force, volumeAverageBulk(), crest, summary.kineticEnergy,
+            const Real bulk = volumeAverageBulk();
+            history.row({t, double(step), force, bulk, crest, summary.kineticEnergy,
                          summary.mass, summary.rhoMin, summary.rhoMax, double(behind)});
-            if (steady) steadyReason = steady->sample(t, crest, force, summary.kineticEnergy);
+            // The bulk-velocity condition uses the flow-rate measure the controller holds; the
+            // crest section's interpolated value reads 0.5-1.5% low at h/10 (the Shepard sum next
+            // to the walls) and is written for comparison only.
+            if (steady) steadyReason = steady->sample(t, bulk, force, summary.kineticEnergy);
         };
         const auto sample = [&](Real t) {
             const functionObjects::SphInterpolation<2, typename Model::Kernel> probe(

@@ -135,21 +135,27 @@ BOOST_AUTO_TEST_CASE(controller_holds_the_bulk_velocity_without_offset)
     BOOST_TEST(c.force() == lambda * target, boost::test_tools::tolerance(1e-5));
 }
 
-BOOST_AUTO_TEST_CASE(steady_state_fires_only_when_all_three_are_flat)
+BOOST_AUTO_TEST_CASE(steady_state_fires_on_flat_trends_not_on_noise)
 {
     control::SteadyStateCriterion crit;
     crit.window = 1.0;
-    control::SteadyState flat(crit, 1.0), drifting(crit, 1.0);
-    std::string a, b;
+    control::SteadyState flat(crit, 1.0), noisy(crit, 1.0), drifting(crit, 1.0), offTarget(crit, 1.0);
+    std::string a, n, b, o;
     for (int k = 0; k <= 300; ++k)
     {
         const double t = 0.01 * k;
         a = flat.sample(t, 1.0 + 1e-4 * std::sin(t), 0.05, 8.0);
-        b = drifting.sample(t, 1.0, 0.05 * (1 + 0.02 * t), 8.0);  // force still rising 2%/s
-        if (t < 0.99) BOOST_TEST(a.empty());                       // window not yet full
+        // Step-to-step noise of +-5% in the force (as its proportional part gives) is not a trend.
+        n = noisy.sample(t, 1.0, 0.05 * (1 + 0.05 * std::sin(977.0 * t)), 8.0);
+        // A force still rising 4%/s: the window's halves differ by 2% > 1%.
+        b = drifting.sample(t, 1.0, 0.05 * (1 + 0.04 * t), 8.0);
+        o = offTarget.sample(t, 0.98, 0.05, 8.0);  // steady, but 2% below the target
+        if (t < 0.99) BOOST_TEST(a.empty());       // window not yet full
     }
     BOOST_TEST(!a.empty());
+    BOOST_TEST(!n.empty());
     BOOST_TEST(b.empty());
+    BOOST_TEST(o.empty());
 }
 
 BOOST_AUTO_TEST_CASE(interpolation_is_exact_for_constants_and_close_for_linear_fields)
