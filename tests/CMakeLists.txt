@@ -32,6 +32,20 @@ foreach(entry couette:0.2 poiseuille:0.2 damBreak:0.002 damBreakClosedTank:0.005
     set_tests_properties(threadsIdentical_${tutorial} PROPERTIES LABELS smoke)
 endforeach()
 
+# Restart: 0 -> T equals 0 -> T/2 + restart -> T byte for byte (each app, one restart mode each);
+# a truncated checkpoint is refused and the previous one restarts.
+foreach(entry couette:0.2:restart poiseuille:0.2:latestTime damBreak:0.002:restartFrom)
+    string(REPLACE ":" ";" parts ${entry})
+    list(GET parts 0 tutorial)
+    list(GET parts 1 restartEnd)
+    list(GET parts 2 restartMode)
+    add_test(NAME restartExact_${tutorial}
+             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/regression/restartExact.sh ${CMAKE_BINARY_DIR}/bin
+                     ${PROJECT_SOURCE_DIR}/tutorials/${tutorial} ${SPH_TEST_WORK}/restart
+                     ${restartEnd} ${restartMode})
+    set_tests_properties(restartExact_${tutorial} PROPERTIES LABELS regression)
+endforeach()
+
 # Regression: every bad input gives its clear error and exit code 1.
 add_test(NAME badInputs
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/regression/badInputs.sh ${CMAKE_BINARY_DIR}/bin

@@ -23,10 +23,13 @@ namespace sph::functionObjects
 class DamBreakMonitor
 {
 public:
-    DamBreakMonitor(const std::filesystem::path& caseDir, Real columnWidth, Real dx, Real g)
+    // resumeAfter >= 0: a restart at that time (the file's later rows are dropped, see CsvWriter).
+    DamBreakMonitor(const std::filesystem::path& caseDir, Real columnWidth, Real dx, Real g,
+                    double resumeAfter = -1.0)
         : csv_(caseDir / "postProcessing" / "damBreak.csv",
                {"time", "T", "front", "Z", "columnHeight", "H", "mass", "kineticEnergy",
-                "potentialEnergy", "totalEnergy", "particlesBehindWalls"}),
+                "potentialEnergy", "totalEnergy", "particlesBehindWalls"},
+               resumeAfter),
           a_(columnWidth), dx_(dx), g_(g)
     {
     }

@@ -48,8 +48,9 @@ template <int Dim>
 class FluidMonitor
 {
 public:
-    explicit FluidMonitor(const std::filesystem::path& caseDir)
-        : csv_(caseDir / "postProcessing" / "fluidMonitor.csv", columns())
+    // resumeAfter >= 0: a restart at that time (the file's later rows are dropped, see CsvWriter).
+    explicit FluidMonitor(const std::filesystem::path& caseDir, double resumeAfter = -1.0)
+        : csv_(caseDir / "postProcessing" / "fluidMonitor.csv", columns(), resumeAfter)
     {
     }
 

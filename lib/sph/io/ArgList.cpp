@@ -20,11 +20,23 @@ ArgList::ArgList(int argc, char** argv, std::string application, std::string des
             if (k + 1 >= argc) throw FatalError("option -case needs a folder: -case DIR");
             caseDir_ = argv[++k];
         }
+        else if (arg == "-restart")
+        {
+            restart_ = true;
+        }
+        else if (arg == "-restartFrom")
+        {
+            if (k + 1 >= argc)
+                throw FatalError("option -restartFrom needs a checkpoint file: -restartFrom FILE");
+            restartFile_ = argv[++k];
+        }
         else
         {
             throw FatalError("unknown option '" + arg + "'\n\n" + usage());
         }
     }
+    if (restart_ && !restartFile_.empty())
+        throw FatalError("give either -restart (the newest checkpoint) or -restartFrom FILE, not both");
     if (!help_)
     {
         std::error_code ec;
@@ -38,6 +50,10 @@ std::string ArgList::usage() const
     return "Usage: " + application_ + " [OPTIONS]\n\n" + description_ +
            "\n\nOptions:\n"
            "  -case DIR   run the case in folder DIR (default: the current folder)\n"
+           "  -restart    continue from the newest checkpoint in <case>/checkpoints\n"
+           "  -restartFrom FILE\n"
+           "              continue from the checkpoint FILE (e.g. the last good state of a\n"
+           "              blow-up, checkpoints/blowUp_lastGood.h5)\n"
            "  -help       print this usage and exit\n";
 }
 

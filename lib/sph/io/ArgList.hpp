@@ -1,5 +1,6 @@
 // ArgList: the command line of an application, as OpenFOAM's: '-case DIR' (default: the
-// current folder) and '-help'. Unknown options are an error, not ignored.
+// current folder), '-restart' (continue from the newest checkpoint), '-restartFrom FILE'
+// (continue from that checkpoint) and '-help'. Unknown options are an error, not ignored.
 #pragma once
 
 #include <filesystem>
@@ -19,6 +20,9 @@ public:
     const std::string& application() const { return application_; }
     // True when -help was given: the caller prints usage() and exits 0.
     bool helpRequested() const { return help_; }
+    bool restart() const { return restart_; }
+    // -restartFrom FILE (as given; relative paths are taken from the current folder), or "".
+    const std::string& restartFile() const { return restartFile_; }
     std::string usage() const;
 
 private:
@@ -26,6 +30,8 @@ private:
     std::string description_;
     std::filesystem::path caseDir_ = ".";
     bool help_ = false;
+    bool restart_ = false;
+    std::string restartFile_;
 };
 
 } // namespace sph::io

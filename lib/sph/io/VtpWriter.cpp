@@ -151,6 +151,12 @@ void VtpWriter::write(const ParticleSet<Dim>& ps, double time,
     writePvd();
 }
 
+void VtpWriter::resume(std::vector<std::pair<double, std::string>> written)
+{
+    written_ = std::move(written);
+    writePvd();
+}
+
 void VtpWriter::writePvd() const
 {
     std::ostringstream s;

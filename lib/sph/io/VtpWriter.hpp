@@ -39,6 +39,10 @@ public:
     // Files written so far: (time, path relative to the case folder).
     const std::vector<std::pair<double, std::string>>& written() const { return written_; }
 
+    // Continue a series after a restart: these files were written before (the .pvd is rewritten
+    // to list exactly them; the next .vtp gets the next number).
+    void resume(std::vector<std::pair<double, std::string>> written);
+
     // Write 'text' to 'path' atomically (temporary file in the same folder, then rename).
     static void writeFileAtomically(const std::filesystem::path& path, const std::string& text);
 

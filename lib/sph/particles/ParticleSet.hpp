@@ -62,6 +62,37 @@ public:
         ghostViscousVelocity.push_back(viscousVel);
     }
 
+    // Replace the whole set by these real particles (a restart from a checkpoint); no ghosts.
+    void assignReal(std::vector<Vec<Dim>> pos, std::vector<Vec<Dim>> vel, std::vector<Real> density,
+                    std::vector<Real> pressure, std::vector<Real> mass, std::vector<int> types,
+                    std::vector<std::int64_t> ids)
+    {
+        x = std::move(pos);
+        v = std::move(vel);
+        rho = std::move(density);
+        p = std::move(pressure);
+        m = std::move(mass);
+        type = std::move(types);
+        id = std::move(ids);
+        ghostViscousVelocity.clear();
+        realCount_ = x.size();
+    }
+
+    // Copy the real particles of 'other' into this set, reusing its storage (no ghosts).
+    void copyRealFrom(const ParticleSet& other)
+    {
+        const std::size_t n = other.realCount_;
+        x.assign(other.x.begin(), other.x.begin() + n);
+        v.assign(other.v.begin(), other.v.begin() + n);
+        rho.assign(other.rho.begin(), other.rho.begin() + n);
+        p.assign(other.p.begin(), other.p.begin() + n);
+        m.assign(other.m.begin(), other.m.begin() + n);
+        type.assign(other.type.begin(), other.type.begin() + n);
+        id.assign(other.id.begin(), other.id.begin() + n);
+        ghostViscousVelocity.clear();
+        realCount_ = n;
+    }
+
     void clearGhosts()
     {
         resizeAll(realCount_);

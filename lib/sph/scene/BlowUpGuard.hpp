@@ -1,9 +1,12 @@
 // BlowUpGuard: a cheap check after every step that the state is still physical. It stops the
 // run at the first particle whose position, velocity or density is not finite, whose density
-// left the band [rhoMin, rhoMax], or which crossed a wall, and says which particle, where,
-// which quantity, and what its nearest neighbours look like.
+// left the band [rhoMin, rhoMax], which crossed a wall, or (a fluid particle) which left the
+// domain box by more than the box's own size along a non-periodic axis (or at all along a
+// periodic one), and says which particle, where, which quantity, and what its nearest
+// neighbours look like. The time-step collapse floor is TimeLoop's (RunControl::minDeltaT).
 #pragma once
 
+#include "sph/neighbour/Domain.hpp"
 #include "sph/particles/ParticleSet.hpp"
 
 #include <algorithm>
@@ -22,6 +25,19 @@ class BlowUpGuard
 public:
     BlowUpGuard(Real rhoMin, Real rhoMax) : rhoMin_(rhoMin), rhoMax_(rhoMax) {}
 
+    // Fluid particles must stay in this box: along periodic axes exactly in it, along the others
+    // within one box size of it (free surfaces may splash above an open tank). Not set: no check.
+    void setDomain(const Domain<Dim>& domain)
+    {
+        hasDomain_ = true;
+        for (int a = 0; a < Dim; ++a)
+        {
+            const Real margin = domain.periodic[a] ? 0.0 : domain.length(a);
+            lower_[a] = domain.lower[a] - margin;
+            upper_[a] = domain.upper[a] + margin;
+        }
+    }
+
     // The first failure found, as a message, or nothing. 'crossed(x)' tells whether a position
     // is behind a wall.
     template <class CrossedWall>
@@ -35,7 +51,8 @@ public:
         {
             if (!ps.x[i].allFinite() || !ps.v[i].allFinite() || !std::isfinite(ps.rho[i]) ||
                 ps.rho[i] < rhoMin_ || ps.rho[i] > rhoMax_ ||
-                (ps.type[i] == static_cast<int>(ParticleType::Fluid) && crossed(ps.x[i])))
+                (ps.type[i] == static_cast<int>(ParticleType::Fluid) &&
+                 (crossed(ps.x[i]) || outside(ps.x[i]))))
                 bad = std::min(bad, i);
         }
         if (bad == n) return std::nullopt;
@@ -47,8 +64,14 @@ public:
         else if (ps.rho[i] < rhoMin_ || ps.rho[i] > rhoMax_)
             what = "density " + fmt(ps.rho[i]) + " left the band [" + fmt(rhoMin_) + ", " +
                    fmt(rhoMax_) + "]";
-        else what = "the particle crossed a wall";
+        else if (crossed(ps.x[i])) what = "the particle crossed a wall";
+        else what = "the particle left the domain " + vec(lower_) + " - " + vec(upper_);
+        return diagnose(ps, i, what);
+    }
 
+    // The message for particle i failing by 'what': the particle and its nearest neighbours.
+    static std::string diagnose(const ParticleSet<Dim>& ps, std::size_t i, const std::string& what)
+    {
         std::ostringstream s;
         s << "particle id " << ps.id[i] << " (" << typeName(ps.type[i]) << ") failed: " << what
           << "\n    " << describe(ps, i) << "\n    nearest neighbours:";
@@ -64,6 +87,14 @@ public:
     }
 
 private:
+    bool outside(const Vec<Dim>& x) const
+    {
+        if (!hasDomain_) return false;
+        for (int a = 0; a < Dim; ++a)
+            if (x[a] < lower_[a] || x[a] > upper_[a]) return true;
+        return false;
+    }
+
     static std::string fmt(double v)
     {
         std::ostringstream s;
@@ -89,6 +120,8 @@ private:
     }
 
     Real rhoMin_, rhoMax_;
+    bool hasDomain_ = false;
+    Vec<Dim> lower_ = Vec<Dim>::Zero(), upper_ = Vec<Dim>::Zero();
 };
 
 } // namespace sph

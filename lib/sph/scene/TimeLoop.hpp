@@ -4,24 +4,51 @@
 //
 //   Time = 2  step 1000  deltaT = 0.002 (viscous)  800 particles  12.5% done  ETA 7 s
 //   ExecutionTime = 1.52 s  ClockTime = 1 s
+//
+// Checkpoints (io::Checkpoint, HDF5) every checkpointInterval (RunControl), at the end of the
+// run, on SIGINT/SIGTERM (then the run stops) and, on a blow-up, of the last good state. A run
+// continued from one (resumeFrom) is bit-identical to one that never stopped: the checkpoint
+// holds the particles in their current order (re-sorting by cell resumes at the same steps),
+// time, step, the write schedule, the .vtp list and the scene's controller state.
+//
+// A scene with state of its own (a controller, per-particle fields outside the ParticleSet)
+// puts it in every checkpoint with two hooks:
+//   loop.saveState = [&] { return io::StateMap{{"bodyForce", {f[0], f[1]}}, {"stress", s}}; };
+//   loop.restoreState = [&](const io::CheckpointState& c) {
+//       const auto& v = c.get("bodyForce", 2); f = Vec<2>(v[0], v[1]);   // FatalError if absent
+//       s = c.get("stress", 4 * n); };
+// and, where the run is set up, continues from a checkpoint when the case asks for one:
+//   if (auto start = io::startingCheckpoint(caseDir, control)) loop.resumeFrom(*start);
+// (monitors then append: CsvWriter's resumeAfter = start->time).
 #pragma once
 
 #include "sph/core/FatalError.hpp"
+#include "sph/io/Checkpoint.hpp"
 #include "sph/io/RunControl.hpp"
 #include "sph/io/VtpWriter.hpp"
 #include "sph/scene/BlowUpGuard.hpp"
+#include "sph/scene/ParticleCheckpoint.hpp"
 #include "sph/scene/TimeStepLimits.hpp"
 
 #include <chrono>
 #include <cmath>
+#include <csignal>
 #include <cstdio>
 #include <ctime>
 #include <functional>
+#include <optional>
 #include <ostream>
 #include <string>
 
 namespace sph
 {
+
+namespace detail
+{
+// The signal (SIGINT, SIGTERM) that asked the running loop to stop, 0 if none.
+inline volatile std::sig_atomic_t stopSignal = 0;
+extern "C" inline void recordStopSignal(int sig) { stopSignal = sig; }
+} // namespace detail
 
 template <class Scene, class Integrator>
 class TimeLoop
@@ -36,6 +63,9 @@ public:
     std::function<std::string()> stopRequested;
     // Extra arrays for each .vtp (stress, ...); empty by default.
     std::function<std::vector<io::PointArray>()> extraArrays;
+    // The scene's own state for checkpoints (see the header comment); empty by default.
+    std::function<io::StateMap()> saveState;
+    std::function<void(const io::CheckpointState&)> restoreState;
 
     TimeLoop(Scene& scene, const io::RunControl& control, TimeStepLimits limits,
              BlowUpGuard<Dim> guard, io::VtpWriter& writer, std::filesystem::path caseDir,
@@ -49,21 +79,49 @@ public:
     long step() const { return step_; }
     Real lastDeltaT() const { return lastDt_; }
 
+    // Continue from this checkpoint when run() starts (instead of writing the initial state).
+    void resumeFrom(io::CheckpointData checkpoint) { resume_ = std::move(checkpoint); }
+
     void run()
     {
         startClock();
-        write();
-        // Write times are k * writeInterval, computed, not accumulated, so that they stay exact.
-        long writeIndex = 1;
-        Real nextWrite = control_.writeInterval;
         const Real endTime = control_.endTime;
         const Real eps = 1e-12 * endTime;
+        if (resume_) restore();
+        else
+        {
+            removeEarlierCheckpoints();
+            write();
+            // Write times are k * writeInterval, computed, not accumulated, so they stay exact.
+            writeIndex_ = 1;
+            checkpointIndex_ = 1;
+        }
+        Real nextWrite = writeIndex_ * control_.writeInterval;
+        const Real floor = deltaTFloor();
+        lastCheckpointClock_ = std::chrono::steady_clock::now();
+        detail::stopSignal = 0;
+        auto oldInt = std::signal(SIGINT, detail::recordStopSignal);
+        auto oldTerm = std::signal(SIGTERM, detail::recordStopSignal);
+        struct RestoreSignals
+        {
+            decltype(oldInt) i, t;
+            ~RestoreSignals()
+            {
+                std::signal(SIGINT, i);
+                std::signal(SIGTERM, t);
+            }
+        } restoreSignals{oldInt, oldTerm};
         log_ << "\nStarting time loop\n\n";
+        if (time_ >= endTime - eps)
+            log_ << "Time " << time_ << " is already endTime " << endTime
+                 << ": nothing to run (raise endTime in system/controlDict to go on)\n";
 
         while (time_ < endTime - eps)
         {
+            keepLastGood();
             Real dt = chooseDeltaT();
             const Real stableDt = dt;  // before shortening to a write time: what the log shows
+            if (control_.adjustTimeStep && dt < floor) failDeltaT(dt, floor);
             const bool byTime = control_.writeControl == io::RunControl::WriteControl::AdjustableRunTime;
             bool writeNow = false;
             // Land exactly on the next write time (and on endTime).
@@ -90,10 +148,21 @@ public:
             if (writeNow)
             {
                 write();
-                nextWrite = ++writeIndex * control_.writeInterval;
+                nextWrite = ++writeIndex_ * control_.writeInterval;
             }
             lastStableDt_ = stableDt;
             if (writeNow || step_ % control_.logInterval == 0) logProgress(stableDt);
+            if (checkpointDue(eps)) checkpoint();
+            if (detail::stopSignal != 0)
+            {
+                const int sig = detail::stopSignal;
+                logProgress(stableDt);
+                const auto file = checkpoint();
+                throw FatalError("stopped by signal " + std::string(sig == SIGINT ? "SIGINT" : "SIGTERM") +
+                                 " after step " + std::to_string(step_) + ", time " + fmtTime(time_) +
+                                 ".\n    The state is in the checkpoint " + file.string() +
+                                 "; continue the run with -restart.");
+            }
             if (!stopReason.empty())
             {
                 log_ << "Stopping at time " << time_ << " before endTime: " << stopReason << "\n";
@@ -101,16 +170,169 @@ public:
             }
         }
         if (loggedStep_ != step_) logProgress(lastStableDt_);
+        if (control_.checkpointInterval > 0 && lastCheckpointStep_ != step_) checkpoint();
         log_ << "End\n" << std::flush;
     }
 
+    // The checkpoint of the current state (also what the tests compare).
+    io::CheckpointData checkpointData() const
+    {
+        io::CheckpointData d;
+        d.application = control_.application;
+        d.time = time_;
+        d.step = step_;
+        d.deltaT = lastDt_;
+        d.writeIndex = writeIndex_;
+        d.writeInterval = control_.writeInterval;
+        d.checkpointIndex = checkpointIndex_;
+        saveParticles(scene_.particles(), d);
+        if (saveState) d.state = saveState();
+        for (const auto& [t, f] : writer_.written())
+        {
+            d.writtenTimes.push_back(t);
+            d.writtenFiles.push_back(f);
+        }
+        return d;
+    }
+
 private:
+    static std::string fmtTime(double t)
+    {
+        char b[32];
+        std::snprintf(b, sizeof b, "%.9g", t);
+        return b;
+    }
+
+    // Restore the state of the checkpoint given to resumeFrom().
+    void restore()
+    {
+        const io::CheckpointData& d = *resume_;
+        scene_.particles() = restoreParticles<Dim>(d, scene_.particles());
+        time_ = d.time;
+        step_ = d.step;
+        lastDt_ = d.deltaT;
+        checkpointIndex_ = d.checkpointIndex;
+        writeIndex_ = d.writeIndex;
+        if (d.writeInterval != control_.writeInterval &&
+            control_.writeControl == io::RunControl::WriteControl::AdjustableRunTime)
+        {
+            // The write schedule changed: the next multiple of the new interval.
+            writeIndex_ = static_cast<long>(std::floor(time_ / control_.writeInterval + 1e-9)) + 1;
+            log_ << "writeInterval changed since the checkpoint: next write at "
+                 << writeIndex_ * control_.writeInterval << "\n";
+        }
+        std::vector<std::pair<double, std::string>> written;
+        for (std::size_t k = 0; k < d.writtenFiles.size(); ++k)
+            written.emplace_back(d.writtenTimes[k], d.writtenFiles[k]);
+        writer_.resume(std::move(written));
+        if (restoreState)
+        {
+            io::CheckpointState state{d.state, d.source};
+            restoreState(state);
+        }
+        else if (!d.state.empty())
+            throw FatalError(d.source, 0, "", "the checkpoint holds controller state ('" +
+                                                  d.state.begin()->first +
+                                                  "', ...) that this application does not use");
+        lastCheckpointStep_ = step_;
+        log_ << "Restarting from " << d.source << ": time " << fmtTime(time_) << ", step "
+             << step_ << ", " << d.particleCount << " particles\n";
+        resume_.reset();
+    }
+
+    // A fresh start: checkpoints of an earlier run in this case would be mistaken for this one's.
+    void removeEarlierCheckpoints()
+    {
+        const io::CheckpointSeries series(caseDir_);
+        std::error_code ec;
+        int removed = 0;
+        for (const auto& f : series.list()) removed += std::filesystem::remove(f, ec) ? 1 : 0;
+        if (std::filesystem::remove(series.folder() / "blowUp_lastGood.h5", ec)) ++removed;
+        if (removed > 0)
+            log_ << "Removed " << removed << " checkpoint(s) of an earlier run from "
+                 << series.folder().string() << "\n";
+    }
+
+    bool checkpointDue(Real eps)
+    {
+        if (control_.checkpointInterval <= 0) return false;
+        switch (control_.checkpointControl)
+        {
+        case io::RunControl::CheckpointControl::TimeStep:
+            return step_ % static_cast<long>(control_.checkpointInterval) == 0;
+        case io::RunControl::CheckpointControl::ClockTime:
+            return std::chrono::duration<double>(std::chrono::steady_clock::now() -
+                                                 lastCheckpointClock_)
+                       .count() >= control_.checkpointInterval;
+        default:
+            if (time_ < checkpointIndex_ * control_.checkpointInterval - eps) return false;
+            // The next checkpoint time after this one (several may have passed in one step).
+            while (checkpointIndex_ * control_.checkpointInterval <= time_ + eps) ++checkpointIndex_;
+            return true;
+        }
+    }
+
+    std::filesystem::path checkpoint()
+    {
+        const auto file = io::CheckpointSeries(caseDir_).write(checkpointData());
+        lastCheckpointStep_ = step_;
+        lastCheckpointClock_ = std::chrono::steady_clock::now();
+        log_ << "Checkpoint " << file.string() << " (time " << fmtTime(time_) << ", step " << step_
+             << ")\n";
+        return file;
+    }
+
+    // The state before the step about to be taken, for the blow-up report.
+    void keepLastGood()
+    {
+        lastGood_.particles.copyRealFrom(scene_.particles());
+        lastGood_.time = time_;
+        lastGood_.step = step_;
+        lastGood_.dt = lastDt_;
+        lastGood_.writeIndex = writeIndex_;
+        lastGood_.checkpointIndex = checkpointIndex_;
+        lastGood_.written = writer_.written().size();
+        if (saveState) lastGood_.state = saveState();
+    }
+
+    // The time-step collapse floor: minDeltaT, or by default half the stable dt at rest (the
+    // acoustic limit halves when the fastest particle reaches the sound speed).
+    Real deltaTFloor() const
+    {
+        if (!control_.adjustTimeStep) return 0;
+        if (control_.minDeltaT >= 0) return control_.minDeltaT;
+        Real dt = control_.safetyFactor * limits_.stable(0);
+        if (control_.maxDeltaT > 0) dt = std::min(dt, control_.maxDeltaT);
+        if (control_.deltaT > 0) dt = std::min(dt, control_.deltaT);
+        return 0.5 * dt;
+    }
+
+    [[noreturn]] void failDeltaT(Real dt, Real floor)
+    {
+        const std::string what =
+            "its speed |U| = " + fmtTime(maxSpeed_) + " (c0 = " + fmtTime(limits_.c0) +
+            ") sets the " + limits_.deciding(maxSpeed_) + " limit: deltaT = " + fmtTime(dt) +
+            " collapsed below the floor " + fmtTime(floor) +
+            (control_.minDeltaT >= 0 ? " (minDeltaT)" : " (half the stable deltaT at rest; set minDeltaT to change it)");
+        fail("the time step collapsed. The fastest " +
+             BlowUpGuard<Dim>::diagnose(scene_.particles(), fastest_, what), false);
+    }
+
     Real chooseDeltaT() const
     {
         if (!control_.adjustTimeStep) return control_.deltaT;
         Real vmax = 0;
         const auto& ps = scene_.particles();
-        for (std::size_t i = 0; i < ps.realCount(); ++i) vmax = std::max(vmax, ps.v[i].norm());
+        for (std::size_t i = 0; i < ps.realCount(); ++i)
+        {
+            const Real s = ps.v[i].norm();
+            if (s > vmax || !std::isfinite(s))
+            {
+                vmax = s;
+                fastest_ = i;
+                if (!std::isfinite(s)) break;
+            }
+        }
         maxSpeed_ = vmax;
         Real dt = control_.safetyFactor * limits_.stable(vmax);
         if (control_.maxDeltaT > 0) dt = std::min(dt, control_.maxDeltaT);
@@ -123,27 +345,76 @@ private:
         writer_.write(scene_.particles(), time_, extraArrays ? extraArrays() : std::vector<io::PointArray>{});
     }
 
-    [[noreturn]] void fail(const std::string& diagnosis)
+    // Stop on a blow-up: the last good state (before this step) and the failed one go to
+    // VTK/blowUp.pvd (2 times), the last good state also to checkpoints/blowUp_lastGood.h5.
+    // 'stepTaken': the failed state is after the step (guard), not before it (dt collapse).
+    [[noreturn]] void fail(const std::string& diagnosis, bool stepTaken = true)
     {
-        // Keep the bad state for ParaView next to, not in, the run's .pvd.
-        std::string where;
+        std::string look;
+        const std::string app = control_.application;
         try
         {
             io::VtpWriter dump(caseDir_, "blowUp");
-            dump.write(scene_.particles(), time_);
-            where = "\n    The state at failure is in " + (caseDir_ / "VTK/blowUp_000000.vtp").string() +
-                    " (open it in ParaView next to the last good time of the .pvd).";
+            dump.write(lastGood_.particles, lastGood_.time);
+            if (stepTaken) dump.write(scene_.particles(), time_);
+            look += "\n    To look: open " + (caseDir_ / "blowUp.pvd").string() + " in ParaView: " +
+                    (stepTaken ? "time " + fmtTime(lastGood_.time) + " is the last good state, time " +
+                                     fmtTime(time_) + " the failed one"
+                               : "the state at time " + fmtTime(lastGood_.time)) +
+                    " (VTK/blowUp_00000*.vtp; colour by rho, p or U; the particle id is the 'id' "
+                    "array); the run's own output up to then is in " +
+                    (caseDir_ / (caseDirName() + ".pvd")).string() + ".";
         }
-        catch (const std::exception&)
+        catch (const std::exception& e)
         {
+            look += "\n    (the blow-up state could not be written: " + std::string(e.what()) + ")";
         }
-        char head[160];
+        try
+        {
+            io::CheckpointData d;
+            d.application = app;
+            d.time = lastGood_.time;
+            d.step = lastGood_.step;
+            d.deltaT = lastGood_.dt;
+            d.writeIndex = lastGood_.writeIndex;
+            d.writeInterval = control_.writeInterval;
+            d.checkpointIndex = lastGood_.checkpointIndex;
+            saveParticles(lastGood_.particles, d);
+            d.state = lastGood_.state;
+            const auto& w = writer_.written();
+            for (std::size_t k = 0; k < lastGood_.written && k < w.size(); ++k)
+            {
+                d.writtenTimes.push_back(w[k].first);
+                d.writtenFiles.push_back(w[k].second);
+            }
+            std::error_code ec;
+            std::filesystem::create_directories(caseDir_ / "checkpoints", ec);
+            const auto file = caseDir_ / "checkpoints" / "blowUp_lastGood.h5";
+            d.write(file);
+            look += "\n    The last good state (step " + std::to_string(lastGood_.step) +
+                    ") is the checkpoint " + file.string() + ": after fixing the case, continue " +
+                    "from it with '" + app + " -case " + caseDir_.string() +
+                    " -restartFrom checkpoints/blowUp_lastGood.h5', or from the last regular " +
+                    "checkpoint with -restart.";
+        }
+        catch (const std::exception& e)
+        {
+            look += "\n    (the last good checkpoint could not be written: " + std::string(e.what()) + ")";
+        }
+        char head[200];
         std::snprintf(head, sizeof head, "simulation blew up at step %ld, time %.9g (deltaT %.6g):\n    ",
-                      step_, time_, lastDt_);
-        throw FatalError(head + diagnosis + where +
+                      stepTaken ? step_ : step_ + 1, time_, lastDt_);
+        throw FatalError(head + diagnosis + look +
                          "\n    Output written before this step is intact. Usual causes: a sound speed "
                          "too low for the flow speed, a time step above the stability limit "
-                         "(safetyFactor), or missing stabilisation.");
+                         "(safetyFactor, deltaT), or missing stabilisation.");
+    }
+
+    std::string caseDirName() const
+    {
+        auto p = std::filesystem::absolute(caseDir_).lexically_normal();
+        if (p.filename().empty()) p = p.parent_path();
+        return p.filename().string();
     }
 
     void startClock()
@@ -184,6 +455,20 @@ private:
     Real lastDt_ = 0;
     Real lastStableDt_ = 0;
     mutable Real maxSpeed_ = 0;
+    mutable std::size_t fastest_ = 0;
+    long writeIndex_ = 1;
+    long checkpointIndex_ = 1;
+    long lastCheckpointStep_ = -1;
+    std::chrono::steady_clock::time_point lastCheckpointClock_;
+    std::optional<io::CheckpointData> resume_;
+    struct LastGood
+    {
+        ParticleSet<Dim> particles;
+        io::StateMap state;
+        Real time = 0, dt = 0;
+        long step = 0, writeIndex = 1, checkpointIndex = 1;
+        std::size_t written = 0;
+    } lastGood_;
     std::chrono::steady_clock::time_point wallStart_;
     std::clock_t cpuStart_ = 0;
 };

@@ -8,7 +8,9 @@
 //   densityBand          (0.5 1.5);// blow-up guard: allowed rho / rho0
 #pragma once
 
+#include "sph/io/ArgList.hpp"
 #include "sph/io/CaseFiles.hpp"
+#include "sph/io/Checkpoint.hpp"
 #include "sph/io/RunControl.hpp"
 #include "sph/scene/ModelCheck.hpp"
 #include "sph/functionObjects/FluidMonitor.hpp"
@@ -19,7 +21,7 @@
 #include <cstdio>
 #include <functional>
 #include <iostream>
-
+#include <memory>
 #include <string>
 
 namespace sph::setups
@@ -33,12 +35,24 @@ struct FluidRunSettings
     long reorderInterval = 100;
     Vec<2> densityBand = Vec<2>(0.5, 1.5);
     FluidProperties fluid;
+    // The checkpoint the run continues from (startFrom latestTime, -restart, -restartFrom), or
+    // null for a run from t = 0. Read (and verified) before any output is touched.
+    std::shared_ptr<const io::CheckpointData> start;
+
+    // The restart time for monitors (CsvWriter's resumeAfter): -1 for a fresh run.
+    double resumeAfter() const { return start ? start->time : -1.0; }
 
     template <class Model>
-    static FluidRunSettings read(io::CaseFiles& files, const std::string& program)
+    static FluidRunSettings read(io::CaseFiles& files, const std::string& program,
+                                 const io::ArgList* args = nullptr)
     {
         FluidRunSettings s;
         s.control = io::RunControl::read(files.dict("system/controlDict"), program);
+        if (args)
+        {
+            s.control.restartRequired = args->restart();
+            s.control.restartFile = args->restartFile();
+        }
         const auto& schemes = files.dict("system/sphSchemes");
         s.schemes = &schemes;
         checkModelSchemes<Model>(schemes, program);
@@ -51,23 +65,30 @@ struct FluidRunSettings
             schemes.fatal("densityBand", "densityBand (low high) is relative to rho0 and needs "
                                          "0 < low < 1 < high");
         s.fluid = FluidProperties::read(files);
+        if (auto cp = io::startingCheckpoint(files.dir(), s.control))
+            s.start = std::make_shared<const io::CheckpointData>(std::move(*cp));
+        else if (s.control.startFrom == io::RunControl::StartFrom::LatestTime)
+            std::printf("startFrom latestTime: no checkpoint yet, starting at time 0\n");
         return s;
     }
 };
 
 // Run a built fluid scene to endTime as every fluid application does: .vtp/.pvd output, the
-// fluid monitor every step, the blow-up guard, re-sorting by cell every reorderInterval steps;
-// 'extraMonitor' (may be empty) is called after each step with the time.
+// fluid monitor every step, the blow-up guard, re-sorting by cell every reorderInterval steps,
+// checkpoints and the restart from settings.start; 'extraMonitor' (may be empty) is called
+// after each step with the time.
 template <class Model, class Scene>
 void runFluidScene(Scene& scene, const FluidRunSettings& settings, io::CaseFiles& files,
                    const TimeStepLimits& limits, const std::function<void(Real)>& extraMonitor)
 {
     io::VtpWriter writer(files.dir(), files.name());
-    functionObjects::FluidMonitor<2> monitor(files.dir());
+    functionObjects::FluidMonitor<2> monitor(files.dir(), settings.resumeAfter());
     BlowUpGuard<2> guard(settings.densityBand[0] * settings.fluid.rho0,
                          settings.densityBand[1] * settings.fluid.rho0);
+    guard.setDomain(scene.domain());
     TimeLoop<Scene, typename Model::Integrator> loop(scene, settings.control, limits, guard,
                                                      writer, files.dir(), std::cout);
+    if (settings.start) loop.resumeFrom(*settings.start);
     loop.afterStep = [&](Real t, long step, Real dt) {
         monitor.write(scene.particles(), t, step, dt);
         if (extraMonitor) extraMonitor(t);

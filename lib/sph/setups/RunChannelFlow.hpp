@@ -26,7 +26,7 @@ int runChannelFlow(int argc, char** argv, const std::string& program, ChannelDri
 {
     return runApplication(argc, argv, program, description, [&](const io::ArgList& args) {
         io::CaseFiles files(args.caseDir());
-        const auto settings = FluidRunSettings::read<Model>(files, program);
+        const auto settings = FluidRunSettings::read<Model>(files, program, &args);
         const auto& control = settings.control;
         const auto& schemes = *settings.schemes;
         const Real hOverDx = settings.hOverDx;

@@ -24,7 +24,7 @@ int runDamBreak(int argc, char** argv, const std::string& program, const std::st
 {
     return runApplication(argc, argv, program, description, [&](const io::ArgList& args) {
         io::CaseFiles files(args.caseDir());
-        const auto settings = FluidRunSettings::read<Model>(files, program);
+        const auto settings = FluidRunSettings::read<Model>(files, program, &args);
         const auto& fluid = settings.fluid;
         const auto& geometryDict = files.dict("constant/damBreakProperties");
         const Real dx = geometryDict.getPositive("dx");
@@ -80,9 +80,10 @@ int runDamBreak(int argc, char** argv, const std::string& program, const std::st
         if (mach > 0.1)
             std::printf("Warning : Mach %g > 0.1: raise c0 in constant/equationOfState\n", mach);
 
-        functionObjects::DamBreakMonitor damBreak(files.dir(), tank.columnWidth, dx, g);
+        functionObjects::DamBreakMonitor damBreak(files.dir(), tank.columnWidth, dx, g,
+                                                  settings.resumeAfter());
         const auto crossed = [&](const Vec<2>& x) { return scene.boundary().crossed(x); };
-        damBreak.write(scene.particles(), 0.0, crossed);
+        if (!settings.start) damBreak.write(scene.particles(), 0.0, crossed);
         runFluidScene<Model>(scene, settings, files, limits,
                              [&](Real t) { damBreak.write(scene.particles(), t, crossed); });
     });

@@ -1,0 +1,82 @@
+// ParticleCheckpoint: a ParticleSet's real particles to and from a checkpoint (io::Checkpoint),
+// in the set's current order, every bit kept (x, v as count x Dim doubles; rho, p, m; type, id).
+// Ghosts are not stored: the boundary regenerates them before every force evaluation.
+#pragma once
+
+#include "sph/core/FatalError.hpp"
+#include "sph/io/Checkpoint.hpp"
+#include "sph/particles/ParticleSet.hpp"
+
+#include <algorithm>
+#include <string>
+
+namespace sph
+{
+
+template <int Dim>
+void saveParticles(const ParticleSet<Dim>& ps, io::CheckpointData& d)
+{
+    const std::size_t n = ps.realCount();
+    d.dim = Dim;
+    d.particleCount = n;
+    auto vectors = [&](const std::vector<Vec<Dim>>& field) {
+        std::vector<double> flat(n * Dim);
+        for (std::size_t i = 0; i < n; ++i)
+            for (int a = 0; a < Dim; ++a) flat[i * Dim + a] = field[i][a];
+        return flat;
+    };
+    d.doubles["x"] = vectors(ps.x);
+    d.doubles["v"] = vectors(ps.v);
+    d.doubles["rho"].assign(ps.rho.begin(), ps.rho.begin() + n);
+    d.doubles["p"].assign(ps.p.begin(), ps.p.begin() + n);
+    d.doubles["m"].assign(ps.m.begin(), ps.m.begin() + n);
+    d.integers["type"].assign(ps.type.begin(), ps.type.begin() + n);
+    d.integers["id"].assign(ps.id.begin(), ps.id.begin() + n);
+}
+
+// The particles of a checkpoint. 'expected' is the set the case generates: the checkpoint must
+// hold as many particles of each type (else the geometry changed since it was written).
+template <int Dim>
+ParticleSet<Dim> restoreParticles(const io::CheckpointData& d, const ParticleSet<Dim>& expected)
+{
+    if (d.dim != Dim)
+        throw FatalError(d.source, 0, "", "the checkpoint is " + std::to_string(d.dim) +
+                                              "-dimensional, this application " +
+                                              std::to_string(Dim) + "-dimensional");
+    const std::size_t n = d.particleCount;
+    const auto& type = d.integerField("type");
+    std::size_t countHere[4] = {0, 0, 0, 0}, countThere[4] = {0, 0, 0, 0};
+    for (std::size_t i = 0; i < expected.realCount(); ++i)
+        ++countHere[static_cast<std::size_t>(expected.type[i]) & 3u];
+    for (auto t : type)
+    {
+        if (t < 0 || t > 3 || t == static_cast<int>(ParticleType::Ghost))
+            throw FatalError(d.source, 0, "type", "particle type " + std::to_string(t) +
+                                                      " cannot be in a checkpoint");
+        ++countThere[t];
+    }
+    if (n != expected.realCount() || !std::equal(countHere, countHere + 4, countThere))
+        throw FatalError(d.source, 0, "",
+                         "the checkpoint holds " + std::to_string(n) +
+                             " particles, the case generates " +
+                             std::to_string(expected.realCount()) +
+                             " (or of other types): the geometry or dx changed since it was "
+                             "written. Restore the case, or start afresh (startFrom startTime;)");
+    const auto& x = d.doubleField("x", Dim);
+    const auto& v = d.doubleField("v", Dim);
+    std::vector<Vec<Dim>> xs(n), vs(n);
+    for (std::size_t i = 0; i < n; ++i)
+        for (int a = 0; a < Dim; ++a)
+        {
+            xs[i][a] = x[i * Dim + a];
+            vs[i][a] = v[i * Dim + a];
+        }
+    ParticleSet<Dim> ps;
+    const auto& ids = d.integerField("id");
+    ps.assignReal(std::move(xs), std::move(vs), d.doubleField("rho", 1), d.doubleField("p", 1),
+                  d.doubleField("m", 1), std::vector<int>(type.begin(), type.end()),
+                  std::vector<std::int64_t>(ids.begin(), ids.end()));
+    return ps;
+}
+
+} // namespace sph
