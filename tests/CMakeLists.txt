@@ -46,6 +46,13 @@ foreach(entry couette:0.2:restart poiseuille:0.2:latestTime damBreak:0.002:resta
     set_tests_properties(restartExact_${tutorial} PROPERTIES LABELS regression)
 endforeach()
 
+# Blow-up: deliberately unstable runs stop within a few steps with the diagnosis and the last
+# good state (blowUp.pvd, checkpoints/blowUp_lastGood.h5).
+add_test(NAME blowUp
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/regression/blowUp.sh ${CMAKE_BINARY_DIR}/bin
+                 ${PROJECT_SOURCE_DIR}/tutorials ${SPH_TEST_WORK}/blowUp)
+set_tests_properties(blowUp PROPERTIES LABELS regression)
+
 # Regression: every bad input gives its clear error and exit code 1.
 add_test(NAME badInputs
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/regression/badInputs.sh ${CMAKE_BINARY_DIR}/bin
