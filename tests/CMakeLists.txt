@@ -53,6 +53,13 @@ add_test(NAME blowUp
                  ${PROJECT_SOURCE_DIR}/tutorials ${SPH_TEST_WORK}/blowUp)
 set_tests_properties(blowUp PROPERTIES LABELS regression)
 
+# Output integrity: SIGKILL at random moments never leaves a half-written .pvd/.vtp/CSV and the
+# continued run equals the uninterrupted one; a full disk; SIGTERM writes a checkpoint.
+add_test(NAME outputIntegrity
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/regression/outputIntegrity.sh ${CMAKE_BINARY_DIR}/bin
+                 ${PROJECT_SOURCE_DIR}/tutorials ${SPH_TEST_WORK}/outputIntegrity)
+set_tests_properties(outputIntegrity PROPERTIES LABELS regression TIMEOUT 300)
+
 # Regression: every bad input gives its clear error and exit code 1.
 add_test(NAME badInputs
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/regression/badInputs.sh ${CMAKE_BINARY_DIR}/bin

@@ -60,7 +60,14 @@ void VtpWriter::writeFileAtomically(const fs::path& path, const std::string& tex
         if (!out) throw FatalError("cannot write " + tmp.string());
         out << text;
         out.flush();
-        if (!out) throw FatalError("writing " + tmp.string() + " failed (disk full?)");
+        if (!out)
+        {
+            out.close();
+            std::error_code ec;
+            fs::remove(tmp, ec);
+            throw FatalError("writing " + path.string() + " failed (disk full?); the previous " +
+                             "version, if any, is kept");
+        }
     }
     renameInto(tmp, path);
 }
@@ -144,7 +151,18 @@ void VtpWriter::write(const ParticleSet<Dim>& ps, double time,
     writer->SetInputData(poly);
     writer->SetDataModeToAppended();
     writer->EncodeAppendedDataOff();
-    if (writer->Write() != 1) throw FatalError("cannot write " + tmp.string());
+    // A failure is reported below, as a FatalError; VTK's own error print would only repeat it.
+    const int warnings = vtkObject::GetGlobalWarningDisplay();
+    vtkObject::SetGlobalWarningDisplay(0);
+    const int ok = writer->Write();
+    vtkObject::SetGlobalWarningDisplay(warnings);
+    if (ok != 1 || writer->GetErrorCode() != 0)
+    {
+        std::error_code ec;
+        fs::remove(tmp, ec);
+        throw FatalError("cannot write " + path.string() + " (disk full?); the files written " +
+                         "before are complete and listed in " + caseName_ + ".pvd");
+    }
     renameInto(tmp, path);
 
     written_.emplace_back(time, "VTK/" + name.str());
