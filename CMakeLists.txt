@@ -13,6 +13,9 @@ set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
 
 option(SPH_NATIVE "Optimise for this machine's CPU (-march=native)" OFF)
 option(SPH_BUILD_TESTS "Build the Boost.Test suite" ON)
+# AddressSanitizer + UndefinedBehaviorSanitizer build (bin/setup makes one in build-asan/):
+# the unit tests and a few short application runs (CTest label 'sanitize') run in it.
+option(SPH_SANITIZE "Build with -fsanitize=address,undefined" OFF)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel IOXML)
@@ -20,6 +23,12 @@ find_package(HDF5 REQUIRED COMPONENTS C)
 find_package(OpenMP REQUIRED)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
+if(SPH_SANITIZE)
+    set(SPH_SANITIZER_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=all
+                            -fno-omit-frame-pointer)
+    add_compile_options(${SPH_SANITIZER_FLAGS})
+    add_link_options(${SPH_SANITIZER_FLAGS})
+endif()
 if(SPH_NATIVE)
     add_compile_options(-march=native)
 endif()
@@ -33,4 +42,6 @@ if(SPH_BUILD_TESTS)
     add_subdirectory(tests)
 endif()
 
-add_subdirectory(benchmarks)
+if(NOT SPH_SANITIZE)
+    add_subdirectory(benchmarks)
+endif()

@@ -6,7 +6,7 @@ function(sph_unit_test name)
     target_compile_definitions(${name} PRIVATE BOOST_TEST_DYN_LINK)
     set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
     add_test(NAME ${name} COMMAND ${name})
-    set_tests_properties(${name} PROPERTIES LABELS unit)
+    set_tests_properties(${name} PROPERTIES LABELS "unit;sanitize")
 endfunction()
 
 file(GLOB UNIT_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*/*.cpp)
@@ -15,8 +15,38 @@ foreach(src ${UNIT_TEST_SOURCES})
     sph_unit_test(${stem} ${src})
 endforeach()
 
-# Smoke: every tutorial for a short physical time (its own dictionaries otherwise unchanged).
 set(SPH_TEST_WORK ${CMAKE_BINARY_DIR}/testRuns)
+
+if(SPH_SANITIZE)
+    # Under ASan + UBSan: the unit tests (above) and two short application runs, one of them a
+    # restart; any report aborts the program (-fno-sanitize-recover) and fails the test.
+    add_test(NAME sanitize_smoke_damBreak
+             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/smoke/smokeTutorial.sh ${CMAKE_BINARY_DIR}/bin
+                     ${PROJECT_SOURCE_DIR}/tutorials/damBreak ${SPH_TEST_WORK}/smoke 0.0005)
+    add_test(NAME sanitize_restart_couette
+             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/regression/restartExact.sh ${CMAKE_BINARY_DIR}/bin
+                     ${PROJECT_SOURCE_DIR}/tutorials/couette ${SPH_TEST_WORK}/restart 0.1 restart)
+    add_test(NAME sanitize_blowUp
+             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/regression/blowUp.sh ${CMAKE_BINARY_DIR}/bin
+                     ${PROJECT_SOURCE_DIR}/tutorials ${SPH_TEST_WORK}/blowUp)
+    set_tests_properties(sanitize_smoke_damBreak sanitize_restart_couette sanitize_blowUp
+                         PROPERTIES LABELS sanitize ENVIRONMENT
+                         "ASAN_OPTIONS=detect_leaks=1:abort_on_error=1;UBSAN_OPTIONS=print_stacktrace=1")
+    return()  # the rest (smoke, regression, validation) runs in the Release build only
+endif()
+
+# Sanitizers and fuzzing (builds made by bin/setup): the unit tests and short runs under
+# ASan + UBSan in build-asan/, and the dictionary fuzzer for SPH_FUZZ_SECONDS (default 60).
+set(SPH_FUZZ_SECONDS 60 CACHE STRING "Budget of the dictionary fuzzer in CTest, seconds")
+add_test(NAME sanitizers
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sanitize/runSanitized.sh ${PROJECT_SOURCE_DIR}/build-asan)
+set_tests_properties(sanitizers PROPERTIES LABELS sanitize TIMEOUT 900)
+add_test(NAME fuzzDictionary
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/runFuzz.sh ${PROJECT_SOURCE_DIR}/build-fuzz/fuzzDictionary
+                 ${PROJECT_SOURCE_DIR}/tutorials ${SPH_TEST_WORK}/fuzz ${SPH_FUZZ_SECONDS})
+set_tests_properties(fuzzDictionary PROPERTIES LABELS fuzz TIMEOUT 600)
+
+# Smoke: every tutorial for a short physical time (its own dictionaries otherwise unchanged).
 # name:physical time of the smoke run
 foreach(entry couette:0.2 poiseuille:0.2 damBreak:0.002 damBreakClosedTank:0.005)
     string(REPLACE ":" ";" parts ${entry})

@@ -2,11 +2,31 @@
 # Bad input, end to end: each case edits a copy of a tutorial into something wrong, runs the
 # application, and checks that it stops with exit code 1 and a message that names the file,
 # the key and what is wrong (never a crash, never a silent default).
-# Usage: badInputs.sh BIN_DIR TUTORIALS_DIR WORK_DIR
+# Every case that passes is a row of a markdown table (bad input -> error message), written to
+# TABLE (default WORK_DIR/BAD-INPUTS.md; the committed copy is tests/regression/BAD-INPUTS.md).
+# Usage: badInputs.sh BIN_DIR TUTORIALS_DIR WORK_DIR [TABLE]
 set -u
 bin=$1 tutorials=$2 work=$3
 mkdir -p "$work"
+table=${4:-$work/BAD-INPUTS.md}
+rows=$work/table.rows
+: > "$rows"
 pass=0 fail=0
+export OMP_NUM_THREADS=1
+
+# addRow NAME APP EDIT OPTIONS MESSAGE_FILE: one table row (the error's location line and reason).
+addRow()
+{
+    local where reason input
+    where=$(grep -m1 'FATAL ERROR' "$5" | sed 's/^--> sphSuite FATAL ERROR//; s/^ in //; s/:$//')
+    reason=$(grep -m1 -A1 'FATAL' "$5" | tail -1 | sed 's/^ *//' | cut -c1-160)
+    [ -n "$where" ] || where="(command line)"
+    input=""
+    [ "$3" = true ] || input="\`$(echo "$3" | sed "s|$work/checkpointSources/|SRC/|g; s/|/\\\\|/g" | cut -c1-140)\`"
+    [ -z "$4" ] || input="$input options \`$4\`"
+    printf '| %s | %s | %s | %s | %s | %s |\n' "$((pass + 1))" "$1" "$2" "$input" \
+        "$(echo "$where" | sed 's/|/\\|/g')" "$(echo "$reason" | sed 's/|/\\|/g')" >> "$rows"
+}
 
 # check NAME TUTORIAL EXPECTED_FILE EXPECTED_TEXT EDIT_COMMAND...
 # EDIT_COMMAND runs inside the copied case; EXPECTED_TEXT is a grep -E pattern for stderr.
@@ -20,7 +40,8 @@ check()
     ( cd "$dir" && eval "$@" )
     local app
     app=$(awk '$1 == "application" { gsub(";", "", $2); print $2 }' "$tutorials/$tutorial/system/controlDict")
-    ( cd "$dir" && timeout 60 "$bin/$app" > stdout.txt 2> stderr.txt )
+    # shellcheck disable=SC2086  # ARGS: extra command-line options, word-split on purpose
+    ( cd "$dir" && timeout 20 "$bin/$app" ${ARGS:-} > stdout.txt 2> stderr.txt )
     local code=$?
     if [ $code -ne 1 ]; then
         echo "FAIL $name: exit code $code, expected 1"; sed 's/^/    /' "$dir/stderr.txt" | head -5; fail=$((fail + 1)); return
@@ -29,6 +50,7 @@ check()
         echo "FAIL $name: message lacks '$file' or /$text/:"; sed 's/^/    /' "$dir/stderr.txt"; fail=$((fail + 1)); return
     fi
     echo "ok   $name: $(grep -m1 -A1 'FATAL' "$dir/stderr.txt" | tail -1 | sed 's/^ *//' | cut -c1-110)"
+    addRow "$name" "$app" "$*" "${ARGS:-}" "$dir/stderr.txt"
     pass=$((pass + 1))
 }
 
@@ -81,13 +103,84 @@ check viscosityMisspelt damBreak $S "unknown keyword 'zeta3'" "sed -i 's/^artifi
 check ghostsNotInDamBreak damBreak $S "compiled with wallModel boundaryParticles" "sed -i 's/^wallModel .*/wallModel ghostParticles;/' $S"
 check xsphNotInChannel poiseuille $S "compiled without xsph" "echo 'xsph 0.5;' >> $S"
 
+# More dictionary damage, in every application's files.
+check binaryControlDict damBreak $D "$D" "head -c 400 /bin/ls > $D"
+check binarySchemes poiseuille $S "$S" "head -c 257 /bin/ls > $S"
+check nulInDictionary couette $T "$T" "printf 'nu 1e-6\\000;\\n' >> $T"
+check emptyControlDict poiseuille $D "missing required keyword 'application'" ": > $D"
+check truncatedSchemes damBreak $S "end of file|never closed|missing ';'" "head -c \$(( \$(grep -bo '^xsph' $S | cut -d: -f1) + 10 )) $S > tmp && mv tmp $S"
+check truncatedGeometry damBreak $B "end of file|missing ';'|missing required" "head -c \$(( \$(grep -bo '^tankHeight' $B | cut -d: -f1) + 14 )) $B > tmp && mv tmp $B"
+check truncatedTransport poiseuille $T "end of file|missing ';'|missing required" "head -c \$(( \$(grep -bo '^nu ' $T | cut -d: -f1) + 5 )) $T > tmp && mv tmp $T"
+check negativeDx damBreak $B "'dx' must be positive" "sed -i 's/^dx .*/dx -1e-3;/' $B"
+check zeroColumn damBreak $B "'columnHeight' must be positive" "sed -i 's/^columnHeight .*/columnHeight 0;/' $B"
+check gravityVectorSize damBreak $G "2 components" "sed -i 's/^value .*/value (0 -9.81 0);/' $G"
+check densityBandInverted couette $S "0 < low < 1 < high" "echo 'densityBand (1.2 1.5);' >> $S"
+check reorderZero poiseuille $S "reorderInterval" "echo 'reorderInterval 0;' >> $S"
+check logIntervalFraction couette $D "logInterval must be a whole number" "sed -i 's/^logInterval .*/logInterval 2.5;/' $D"
+check stepWriteFraction damBreak $D "counts steps and must be a whole number" "sed -i 's/^writeControl .*/writeControl timeStep;/; s/^writeInterval .*/writeInterval 2.5;/' $D"
+check safetyTooLarge poiseuille $D "'safetyFactor' must be in the range" "sed -i 's/^safetyFactor .*/safetyFactor 5;/' $D"
+
+# The new controlDict keys: checkpoints, restarts, the time-step floor.
+check checkpointNegative couette $D "'checkpointInterval' must be non-negative" "echo 'checkpointInterval -1;' >> $D"
+check checkpointWord poiseuille $D "expected a number, found .often." "echo 'checkpointInterval often;' >> $D"
+check checkpointAfterEnd damBreak $D "checkpointInterval = 100 is longer than endTime" "echo 'checkpointInterval 100;' >> $D"
+check checkpointStepsFraction couette $D "counts steps and must be a whole number" "printf 'checkpointControl timeStep;\\ncheckpointInterval 2.5;\\n' >> $D"
+check checkpointControlUnknown poiseuille $D "Valid: \(runTime timeStep clockTime\)" "printf 'checkpointControl wallTime;\\ncheckpointInterval 1;\\n' >> $D"
+check checkpointControlAlone damBreak $D "checkpointInterval is not" "echo 'checkpointControl timeStep;' >> $D"
+check checkpointMisspelt couette $D "unknown keyword 'checkpointIntervall'.*did you mean 'checkpointInterval'" "echo 'checkpointIntervall 1;' >> $D"
+check startFromUnknown poiseuille $D "Valid: \(startTime latestTime\)" "echo 'startFrom firstTime;' >> $D"
+check startFromMisspelt damBreak $D "unknown keyword 'startfrom'.*did you mean 'startFrom'" "echo 'startfrom latestTime;' >> $D"
+check startTimeNonZero couette $D "startTime must be 0" "sed -i 's/^startTime .*/startTime 5;/' $D"
+check minDeltaTNegative poiseuille $D "'minDeltaT' must be non-negative" "echo 'minDeltaT -1e-6;' >> $D"
+check minDeltaTFixedStep couette $D "only applies with 'adjustTimeStep yes;'" "sed -i 's/^adjustTimeStep .*/adjustTimeStep no;/; /^safetyFactor/d' $D && printf 'deltaT 1e-3;\\nminDeltaT 1e-6;\\n' >> $D"
+check minDeltaTAboveEnd damBreak $D "minDeltaT = 1 is not below endTime" "echo 'minDeltaT 1;' >> $D"
+
+# Checkpoint files: made once per application by a short run, then damaged.
+ck=$work/checkpointSources
+rm -rf "$ck" && mkdir -p "$ck"
+for t in couette poiseuille; do
+    cp -r "$tutorials/$t" "$ck/$t" && rm -rf "$ck/$t"/VTK "$ck/$t"/postProcessing "$ck/$t"/checkpoints
+    sed -i 's/^endTime .*/endTime 0.1;/; s/^writeInterval .*/writeInterval 0.05;/; /^checkpoint/d' "$ck/$t/system/controlDict"
+    echo "checkpointInterval 0.05;" >> "$ck/$t/system/controlDict"
+    app=$(awk '$1 == "application" { gsub(";", "", $2); print $2 }' "$ck/$t/system/controlDict")
+    ( cd "$ck/$t" && "$bin/$app" > log 2>&1 ) || { echo "FAIL: making the $t checkpoint"; tail -5 "$ck/$t/log"; exit 1; }
+done
+newest='$(ls checkpoints/checkpoint_*.h5 | tail -1)'
+K="checkpoints/checkpoint_"
+ARGS=-restart check restartWithoutCheckpoint couette "checkpoint_" "no checkpoint to continue from" "rm -rf checkpoints"
+ARGS=-restart check checkpointTruncated couette "$K" "not a usable sphSuite checkpoint: HDF5 cannot open it" "cp -r $ck/couette/checkpoints . && f=$newest && head -c 30000 \$f > tmp && mv tmp \$f"
+ARGS=-restart check checkpointEmpty poiseuille "$K" "not a usable sphSuite checkpoint: it is not an HDF5 file" "cp -r $ck/poiseuille/checkpoints . && : > $newest"
+ARGS=-restart check checkpointGarbage couette "$K" "not a usable sphSuite checkpoint: it is not an HDF5 file" "cp -r $ck/couette/checkpoints . && head -c 70000 /bin/ls > $newest"
+ARGS=-restart check checkpointIsDictionary poiseuille "$K" "it is not an HDF5 file" "cp -r $ck/poiseuille/checkpoints . && cp $D $newest"
+ARGS=-restart check checkpointBitFlipped couette "$K" "not a usable sphSuite checkpoint" "cp -r $ck/couette/checkpoints . && f=$newest && printf '\\377\\377\\377\\377' | dd of=\$f bs=1 seek=40000 conv=notrunc status=none"
+ARGS=-restart check checkpointOtherApp couette "$K" "written by poiseuilleSPH, not by couetteSPH" "cp -r $ck/poiseuille/checkpoints ."
+ARGS=-restart check checkpointGeometryChanged couette "$K" "the geometry or dx changed" "cp -r $ck/couette/checkpoints . && sed -i 's/^dx .*/dx 2.5e-5;/' $C"
+check latestTimeTruncated poiseuille "$K" "not a usable sphSuite checkpoint" "cp -r $ck/poiseuille/checkpoints . && f=$newest && head -c 2000 \$f > tmp && mv tmp \$f && echo 'startFrom latestTime;' >> $D"
+ARGS="-restartFrom nowhere.h5" check restartFromMissing poiseuille "nowhere.h5" "checkpoint file does not exist" "true"
+ARGS="-restart -restartFrom x.h5" check restartTwice couette "" "either -restart .* or -restartFrom FILE, not both" "true"
+ARGS="-restartFrom" check restartFromNoFile damBreak "" "-restartFrom needs a checkpoint file" "true"
+ARGS="-restartFrom constant/g" check restartFromDictionary damBreak "constant/g" "it is not an HDF5 file" "true"
+
 # Command-line errors.
 out=$("$bin/couetteSPH" -case "$work/doesNotExist" 2>&1); code=$?
-if [ $code -eq 1 ] && echo "$out" | grep -q "does not exist"; then echo "ok   missingCase"; pass=$((pass + 1)); else echo "FAIL missingCase ($code)"; fail=$((fail + 1)); fi
+if [ $code -eq 1 ] && echo "$out" | grep -q "does not exist"; then echo "ok   missingCase"; echo "$out" > "$work/missingCase.txt"; addRow missingCase couetteSPH true "-case doesNotExist" "$work/missingCase.txt"; pass=$((pass + 1)); else echo "FAIL missingCase ($code)"; fail=$((fail + 1)); fi
 out=$("$bin/couetteSPH" -foo 2>&1); code=$?
-if [ $code -eq 1 ] && echo "$out" | grep -q "unknown option '-foo'"; then echo "ok   unknownOption"; pass=$((pass + 1)); else echo "FAIL unknownOption ($code)"; fail=$((fail + 1)); fi
+if [ $code -eq 1 ] && echo "$out" | grep -q "unknown option '-foo'"; then echo "ok   unknownOption"; echo "$out" > "$work/unknownOption.txt"; addRow unknownOption couetteSPH true "-foo" "$work/unknownOption.txt"; pass=$((pass + 1)); else echo "FAIL unknownOption ($code)"; fail=$((fail + 1)); fi
 out=$("$bin/poiseuilleSPH" -help 2>&1); code=$?
-if [ $code -eq 0 ] && echo "$out" | grep -q "Usage: poiseuilleSPH"; then echo "ok   help"; pass=$((pass + 1)); else echo "FAIL help ($code)"; fail=$((fail + 1)); fi
+if [ $code -eq 0 ] && echo "$out" | grep -q "Usage: poiseuilleSPH"; then echo "ok   help"; else echo "FAIL help ($code)"; fail=$((fail + 1)); fi
 
-echo "$pass passed, $fail failed"
+{
+    echo "# Bad inputs and the errors they give"
+    echo
+    echo "Generated by \`tests/regression/badInputs.sh\` (CTest \`badInputs\`): each row edits a copy of a"
+    echo "tutorial (the command runs in the copied case folder; \`-restart\` etc. are the command-line"
+    echo "options given), runs the application and checks that it exits with status 1 and a message"
+    echo "naming the file and what is wrong. None crashes, none is silently accepted. SRC/<app>/"
+    echo "checkpoints are made by a short run of the tutorial with checkpointInterval 0.05. $pass cases."
+    echo
+    echo "| # | case | application | bad input (edit in the case folder; options) | where (file, line, key) | error |"
+    echo "|---|---|---|---|---|---|"
+    cat "$rows"
+} > "$table"
+echo "$pass passed, $fail failed; table: $table"
 [ $fail -eq 0 ]
