@@ -28,6 +28,8 @@ if(SPH_SANITIZE)
                             -fno-omit-frame-pointer)
     add_compile_options(${SPH_SANITIZER_FLAGS})
     add_link_options(${SPH_SANITIZER_FLAGS})
+    # -O1: quick to build, still fast enough; assertions (Eigen's bounds checks) stay on.
+    set(CMAKE_CXX_FLAGS_RELEASE "-O1")
 endif()
 if(SPH_NATIVE)
     add_compile_options(-march=native)

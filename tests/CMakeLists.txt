@@ -7,6 +7,7 @@ function(sph_unit_test name)
     set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
     add_test(NAME ${name} COMMAND ${name})
     set_tests_properties(${name} PROPERTIES LABELS "unit;sanitize")
+    set_property(GLOBAL APPEND PROPERTY SPH_UNIT_TEST_TARGETS ${name})
 endfunction()
 
 file(GLOB UNIT_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*/*.cpp)
@@ -32,6 +33,9 @@ if(SPH_SANITIZE)
     set_tests_properties(sanitize_smoke_damBreak sanitize_restart_couette sanitize_blowUp
                          PROPERTIES LABELS sanitize ENVIRONMENT
                          "ASAN_OPTIONS=detect_leaks=1:abort_on_error=1;UBSAN_OPTIONS=print_stacktrace=1")
+    # What bin/setup builds here: the unit tests and the two applications these runs use.
+    get_property(units GLOBAL PROPERTY SPH_UNIT_TEST_TARGETS)
+    add_custom_target(sanitizeBuild DEPENDS ${units} couetteSPH damBreakSPH)
     return()  # the rest (smoke, regression, validation) runs in the Release build only
 endif()
 

@@ -39,6 +39,10 @@ public:
     // Ghosts only (index k = ghost realCount() + k): the velocity viscous terms see, which for a
     // no-slip mirror differs from the ghost's kinematic velocity v (see GhostWalls).
     std::vector<Vec<Dim>> ghostViscousVelocity;
+    // Optional (empty unless the scene's walls provide it), real particles only: the distance
+    // from the nearest wall surface, of a fluid particle in front of it and of a boundary
+    // particle behind it; for the extrapolated no-slip of MorrisViscosity.
+    std::vector<Real> wallDistance;
 
     std::size_t size() const { return x.size(); }
     std::size_t realCount() const { return realCount_; }
@@ -75,6 +79,7 @@ public:
         type = std::move(types);
         id = std::move(ids);
         ghostViscousVelocity.clear();
+        wallDistance.clear();
         realCount_ = x.size();
     }
 
@@ -90,6 +95,7 @@ public:
         type.assign(other.type.begin(), other.type.begin() + n);
         id.assign(other.id.begin(), other.id.begin() + n);
         ghostViscousVelocity.clear();
+        wallDistance = other.wallDistance;
         realCount_ = n;
     }
 
@@ -110,6 +116,7 @@ public:
         permuteField(m, order);
         permuteField(type, order);
         permuteField(id, order);
+        if (!wallDistance.empty()) permuteField(wallDistance, order);
     }
 
     template <class T>

@@ -1,5 +1,6 @@
 // ParticleCheckpoint: a ParticleSet's real particles to and from a checkpoint (io::Checkpoint),
-// in the set's current order, every bit kept (x, v as count x Dim doubles; rho, p, m; type, id).
+// in the set's current order, every bit kept (x, v as count x Dim doubles; rho, p, m; type, id;
+// wallDistance when the set has it).
 // Ghosts are not stored: the boundary regenerates them before every force evaluation.
 #pragma once
 
@@ -32,6 +33,7 @@ void saveParticles(const ParticleSet<Dim>& ps, io::CheckpointData& d)
     d.doubles["m"].assign(ps.m.begin(), ps.m.begin() + n);
     d.integers["type"].assign(ps.type.begin(), ps.type.begin() + n);
     d.integers["id"].assign(ps.id.begin(), ps.id.begin() + n);
+    if (!ps.wallDistance.empty()) d.doubles["wallDistance"] = ps.wallDistance;
 }
 
 // The particles of a checkpoint. 'expected' is the set the case generates: the checkpoint must
@@ -76,6 +78,11 @@ ParticleSet<Dim> restoreParticles(const io::CheckpointData& d, const ParticleSet
     ps.assignReal(std::move(xs), std::move(vs), d.doubleField("rho", 1), d.doubleField("p", 1),
                   d.doubleField("m", 1), std::vector<int>(type.begin(), type.end()),
                   std::vector<std::int64_t>(ids.begin(), ids.end()));
+    if (expected.wallDistance.empty() != (d.doubles.count("wallDistance") == 0))
+        throw FatalError(d.source, 0, "wallDistance",
+                         "the case's walls and the checkpoint disagree on particle wall distances "
+                         "(written with another wall treatment?)");
+    if (!expected.wallDistance.empty()) ps.wallDistance = d.doubleField("wallDistance", 1);
     return ps;
 }
 

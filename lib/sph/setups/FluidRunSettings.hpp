@@ -44,7 +44,7 @@ struct FluidRunSettings
 
     template <class Model>
     static FluidRunSettings read(io::CaseFiles& files, const std::string& program,
-                                 const io::ArgList* args = nullptr)
+                                 bool nuElsewhere = false, const io::ArgList* args = nullptr)
     {
         FluidRunSettings s;
         s.control = io::RunControl::read(files.dict("system/controlDict"), program);
@@ -64,7 +64,14 @@ struct FluidRunSettings
         if (!(s.densityBand[0] > 0 && s.densityBand[0] < 1 && s.densityBand[1] > 1))
             schemes.fatal("densityBand", "densityBand (low high) is relative to rho0 and needs "
                                          "0 < low < 1 < high");
-        s.fluid = FluidProperties::read(files);
+        s.fluid = FluidProperties::read(files, nuElsewhere);
+        // An application opts in to restarts by passing its command line (and, if it has state
+        // of its own, runFluidScene's saveState/restoreState); one that does not refuses them
+        // rather than continue without its controller state.
+        if (!args && s.control.startFrom == io::RunControl::StartFrom::LatestTime)
+            files.dict("system/controlDict")
+                .fatal("startFrom", program + " cannot continue from a checkpoint yet: use "
+                                              "'startFrom startTime;'");
         if (auto cp = io::startingCheckpoint(files.dir(), s.control))
             s.start = std::make_shared<const io::CheckpointData>(std::move(*cp));
         else if (s.control.startFrom == io::RunControl::StartFrom::LatestTime)
@@ -75,11 +82,18 @@ struct FluidRunSettings
 
 // Run a built fluid scene to endTime as every fluid application does: .vtp/.pvd output, the
 // fluid monitor every step, the blow-up guard, re-sorting by cell every reorderInterval steps,
-// checkpoints and the restart from settings.start; 'extraMonitor' (may be empty) is called
-// after each step with the time.
+// checkpoints and the restart from settings.start; 'extraMonitor' (may be empty) is called after
+// each step with the time, 'stopRequested' after it (a non-empty reason ends the run early, e.g.
+// at steady state), 'afterWrite' after each .vtp is written, with its time; 'saveState' and
+// 'restoreState' put the scene's own state (a controller, ...) into every checkpoint and take it
+// back on a restart (TimeLoop's hooks of the same names).
 template <class Model, class Scene>
 void runFluidScene(Scene& scene, const FluidRunSettings& settings, io::CaseFiles& files,
-                   const TimeStepLimits& limits, const std::function<void(Real)>& extraMonitor)
+                   const TimeStepLimits& limits, const std::function<void(Real)>& extraMonitor,
+                   const std::function<std::string()>& stopRequested = {},
+                   const std::function<void(Real)>& afterWrite = {},
+                   const std::function<io::StateMap()>& saveState = {},
+                   const std::function<void(const io::CheckpointState&)>& restoreState = {})
 {
     io::VtpWriter writer(files.dir(), files.name());
     functionObjects::FluidMonitor<2> monitor(files.dir(), settings.resumeAfter());
@@ -94,6 +108,10 @@ void runFluidScene(Scene& scene, const FluidRunSettings& settings, io::CaseFiles
         if (extraMonitor) extraMonitor(t);
         if (step % settings.reorderInterval == 0) scene.sortByCell();
     };
+    loop.stopRequested = stopRequested;
+    loop.afterWrite = afterWrite;
+    loop.saveState = saveState;
+    loop.restoreState = restoreState;
     loop.run();
     std::printf("Wrote %zu time(s) to %s.pvd\n", writer.written().size(),
                 (files.dir() / files.name()).string().c_str());

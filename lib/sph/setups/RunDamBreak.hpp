@@ -24,7 +24,7 @@ int runDamBreak(int argc, char** argv, const std::string& program, const std::st
 {
     return runApplication(argc, argv, program, description, [&](const io::ArgList& args) {
         io::CaseFiles files(args.caseDir());
-        const auto settings = FluidRunSettings::read<Model>(files, program, &args);
+        const auto settings = FluidRunSettings::read<Model>(files, program, false, &args);
         const auto& fluid = settings.fluid;
         const auto& geometryDict = files.dict("constant/damBreakProperties");
         const Real dx = geometryDict.getPositive("dx");
