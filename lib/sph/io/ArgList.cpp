@@ -5,6 +5,13 @@
 namespace sph::io
 {
 
+namespace
+{
+bool restartGiven = false;
+}
+
+bool ArgList::restartOptionGiven() { return restartGiven; }
+
 ArgList::ArgList(int argc, char** argv, std::string application, std::string description)
     : application_(std::move(application)), description_(std::move(description))
 {
@@ -35,6 +42,7 @@ ArgList::ArgList(int argc, char** argv, std::string application, std::string des
             throw FatalError("unknown option '" + arg + "'\n\n" + usage());
         }
     }
+    restartGiven = restartGiven || restart_ || !restartFile_.empty();
     if (restart_ && !restartFile_.empty())
         throw FatalError("give either -restart (the newest checkpoint) or -restartFrom FILE, not both");
     if (!help_)

@@ -23,6 +23,9 @@ public:
     bool restart() const { return restart_; }
     // -restartFrom FILE (as given; relative paths are taken from the current folder), or "".
     const std::string& restartFile() const { return restartFile_; }
+    // True once any ArgList of this process was given -restart or -restartFrom (so that code
+    // that was not handed the ArgList can refuse a restart it does not support).
+    static bool restartOptionGiven();
     std::string usage() const;
 
 private:

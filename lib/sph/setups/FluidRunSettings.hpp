@@ -72,6 +72,9 @@ struct FluidRunSettings
             files.dict("system/controlDict")
                 .fatal("startFrom", program + " cannot continue from a checkpoint yet: use "
                                               "'startFrom startTime;'");
+        if (!args && io::ArgList::restartOptionGiven())
+            throw FatalError(program + " cannot continue from a checkpoint yet (-restart, "
+                                       "-restartFrom)");
         if (auto cp = io::startingCheckpoint(files.dir(), s.control))
             s.start = std::make_shared<const io::CheckpointData>(std::move(*cp));
         else if (s.control.startFrom == io::RunControl::StartFrom::LatestTime)
