@@ -72,6 +72,8 @@ while :; do
 done
 checkIntact "$K" "at the end"
 grep -q "^Restarting from" "$K/log" || fail "no run was continued from a checkpoint"
+left=$(find "$K" -name '.*.tmp*' | wc -l)
+[ "$left" -eq 0 ] || fail "temporary files left after the last run: $(find "$K" -name '.*.tmp*')"
 n=0
 for f in "$F"/VTK/*.vtp "$F"/case.pvd "$F"/postProcessing/*.csv; do
     cmp -s "$f" "$K/${f#$F/}" || fail "after $kills kills, ${f#$F/} differs from the uninterrupted run"

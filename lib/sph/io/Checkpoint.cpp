@@ -147,6 +147,7 @@ struct Writer
 struct Reader
 {
     std::string file;
+    std::uintmax_t fileBytes = 0;
 
     [[noreturn]] void fail(const std::string& what) const
     {
@@ -194,7 +195,8 @@ struct Reader
             fail("dataset '" + name + "' is not one-dimensional");
         hsize_t n = 0;
         H5Sget_simple_extent_dims(space, &n, nullptr);
-        if (n > (hsize_t(1) << 34)) fail("dataset '" + name + "' is implausibly large");
+        if (n * sizeof(T) > fileBytes)
+            fail("dataset '" + name + "' claims more data than the file holds");
         std::vector<T> v(static_cast<std::size_t>(n));
         if (n > 0 && H5Dread(ds, memType, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()) < 0)
             fail("dataset '" + name + "' cannot be read (cut short?)");
@@ -287,6 +289,7 @@ void CheckpointData::write(const fs::path& file) const
     H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
     const fs::path tmp =
         file.parent_path() / ("." + file.filename().string() + ".tmp" + std::to_string(::getpid()));
+    try
     {
         Handle f(H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose);
         if (!f.valid()) throw FatalError("cannot create checkpoint file " + tmp.string());
@@ -329,6 +332,12 @@ void CheckpointData::write(const fs::path& file) const
         }
         if (H5Fflush(f, H5F_SCOPE_GLOBAL) < 0) w.fail("flush");
     }
+    catch (...)
+    {
+        std::error_code ec;
+        fs::remove(tmp, ec);  // the previous checkpoint, if any, is untouched
+        throw;
+    }
     syncFile(tmp);
     std::error_code ec;
     fs::rename(tmp, file, ec);
@@ -346,6 +355,7 @@ CheckpointData CheckpointData::read(const fs::path& file)
     Reader r{file.string()};
     std::error_code ec;
     if (!fs::is_regular_file(file, ec)) throw FatalError(file.string(), 0, "", "checkpoint file does not exist");
+    r.fileBytes = fs::file_size(file, ec);
     if (H5Fis_hdf5(file.c_str()) <= 0) r.fail("it is not an HDF5 file");
     Handle f(H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose);
     if (!f.valid()) r.fail("HDF5 cannot open it (truncated?)");

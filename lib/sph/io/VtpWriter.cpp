@@ -12,6 +12,8 @@
 #include <vtkPolyData.h>
 #include <vtkXMLPolyDataWriter.h>
 
+#include <cerrno>
+#include <csignal>
 #include <cstdio>
 #include <fstream>
 #include <iomanip>
@@ -50,6 +52,27 @@ VtpWriter::VtpWriter(fs::path caseDir, std::string caseName)
     if (ec)
         throw FatalError("cannot create output folder " + (caseDir_ / "VTK").string() + ": " +
                          ec.message());
+}
+
+int VtpWriter::removeStaleTemporaries(const fs::path& folder)
+{
+    std::error_code ec;
+    if (!fs::is_directory(folder, ec)) return 0;
+    int removed = 0;
+    for (const auto& e : fs::directory_iterator(folder, ec))
+    {
+        const std::string name = e.path().filename().string();
+        const auto at = name.rfind(".tmp");
+        if (name.empty() || name[0] != '.' || at == std::string::npos || at + 4 >= name.size())
+            continue;
+        const std::string digits = name.substr(at + 4);
+        if (digits.size() > 9 || digits.find_first_not_of("0123456789") != std::string::npos) continue;
+        const long pid = std::stol(digits);
+        if (pid == static_cast<long>(::getpid())) continue;
+        if (::kill(static_cast<pid_t>(pid), 0) == 0 || errno != ESRCH) continue;  // still running
+        if (fs::remove(e.path(), ec)) ++removed;
+    }
+    return removed;
 }
 
 void VtpWriter::writeFileAtomically(const fs::path& path, const std::string& text)

@@ -46,6 +46,10 @@ public:
     // Write 'text' to 'path' atomically (temporary file in the same folder, then rename).
     static void writeFileAtomically(const std::filesystem::path& path, const std::string& text);
 
+    // Remove the temporary files (.<name>.tmp<pid>) that a killed process left in 'folder'
+    // (only those whose process is gone). Returns how many.
+    static int removeStaleTemporaries(const std::filesystem::path& folder);
+
 private:
     void writePvd() const;
 

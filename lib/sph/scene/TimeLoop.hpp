@@ -89,6 +89,11 @@ public:
         startClock();
         const Real endTime = control_.endTime;
         const Real eps = 1e-12 * endTime;
+        int stale = 0;
+        for (const char* sub : {"", "VTK", "checkpoints", "postProcessing"})
+            stale += io::VtpWriter::removeStaleTemporaries(caseDir_ / sub);
+        if (stale > 0)
+            log_ << "Removed " << stale << " temporary file(s) left by an interrupted run\n";
         if (resume_) restore();
         else
         {
