@@ -68,15 +68,21 @@ endforeach()
 
 # Restart: 0 -> T equals 0 -> T/2 + restart -> T byte for byte (each app, one restart mode each);
 # a truncated checkpoint is refused and the previous one restarts.
-foreach(entry couette:0.2:restart poiseuille:0.2:latestTime damBreak:0.002:restartFrom)
+# The dam break runs at a/25 to t = 0.04 s, long enough for particles to change cells between
+# re-sorts (a restart that re-sorted at other steps than the uninterrupted run would differ).
+foreach(entry couette:0.2:restart poiseuille:0.2:latestTime damBreak:0.04:restartFrom)
     string(REPLACE ":" ";" parts ${entry})
     list(GET parts 0 tutorial)
     list(GET parts 1 restartEnd)
     list(GET parts 2 restartMode)
+    set(edit true)
+    if(tutorial STREQUAL damBreak)
+        set(edit "sph_set constant/damBreakProperties dx 2.286e-3 && sph_set constant/damBreakProperties tankHeight 0.17145")
+    endif()
     add_test(NAME restartExact_${tutorial}
              COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/regression/restartExact.sh ${CMAKE_BINARY_DIR}/bin
                      ${PROJECT_SOURCE_DIR}/tutorials/${tutorial} ${SPH_TEST_WORK}/restart
-                     ${restartEnd} ${restartMode})
+                     ${restartEnd} ${restartMode} ${edit})
     set_tests_properties(restartExact_${tutorial} PROPERTIES LABELS regression)
 endforeach()
 

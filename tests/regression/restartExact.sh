@@ -5,14 +5,16 @@
 # checkpoint falls between two re-sorts. Then the newest checkpoint of A is cut short: a restart
 # must refuse it naming the file, and, once it is moved away, continue from the previous one and
 # again reproduce A.
-# Usage: restartExact.sh BIN_DIR TUTORIAL_DIR WORK_DIR END MODE
+# Usage: restartExact.sh BIN_DIR TUTORIAL_DIR WORK_DIR END MODE [EDIT]
 #   MODE: restart      (checkpointInterval in simulated time, continue with -restart)
 #         latestTime   (checkpointControl timeStep, continue with 'startFrom latestTime;')
 #         restartFrom  (checkpointInterval in simulated time, continue with -restartFrom FILE)
+#   EDIT: a command run in both case copies (e.g. a coarser dx, so particles change cells)
 set -u
-bin=$1 tutorial=$2 work=$3 end=$4 mode=$5
+bin=$1 tutorial=$2 work=$3 end=$4 mode=$5 edit=${6:-true}
 source "$(dirname "$0")/../../validation/bin/caseFunctions"
 name=$(basename "$tutorial")
+[ "$edit" = true ] || name=${name}Edited
 app=$(sph_get "$tutorial/system/controlDict" application)
 half=$(awk -v e="$end" 'BEGIN { printf "%.10g", e / 2 }')
 fail() { echo "FAIL ($name, $mode): $*"; exit 1; }
@@ -32,6 +34,7 @@ prepare()  # DIR: a copy of the tutorial, named 'case' in both runs (file names 
     else
         echo "checkpointInterval $half;" >> system/controlDict
     fi
+    eval "$edit" || exit 1
     if grep -q '^reorderInterval' system/sphSchemes; then sph_set system/sphSchemes reorderInterval 7
     else echo "reorderInterval 7;" >> system/sphSchemes; fi
     cd - > /dev/null || exit 1
