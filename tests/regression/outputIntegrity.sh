@@ -54,14 +54,20 @@ checkIntact()
     done
 }
 
+# Each run is killed at a random moment after it wrote a new checkpoint (so every run makes
+# progress, however loaded the machine), six times; the run after them goes to the end.
 kills=0 runs=0
+touch "$K/log"
 while :; do
     runs=$((runs + 1))
-    [ $runs -le 30 ] || fail "the killed run did not finish in 30 attempts"
+    before=$(grep -c '^Checkpoint' "$K/log")
     ( cd "$K" && exec "$bin/damBreakSPH" >> log 2>&1 ) &
     pid=$!
-    sleep "$(awk -v s=$RANDOM 'BEGIN { printf "%.2f", 0.4 + 0.8 * s / 32767 }')"
-    if kill -KILL $pid 2> /dev/null; then
+    if [ $kills -lt 6 ]; then
+        while kill -0 $pid 2> /dev/null && [ "$(grep -c '^Checkpoint' "$K/log")" -le "$before" ]; do sleep 0.05; done
+        sleep "$(awk -v s=$RANDOM 'BEGIN { printf "%.2f", 0.5 * s / 32767 }')"
+    fi
+    if [ $kills -lt 6 ] && kill -KILL $pid 2> /dev/null; then
         wait $pid 2> /dev/null
         kills=$((kills + 1))
         checkIntact "$K" "after kill $kills"
@@ -99,7 +105,9 @@ mkdir -p "$T" && cp -r "$K" "$T/case" && rm -rf "$T"/case/VTK "$T"/case/postProc
 sed -i '/^startFrom/d; /^checkpoint/d' "$T/case/system/controlDict"
 ( cd "$T/case" && exec "$bin/damBreakSPH" > log 2> err ) &
 pid=$!
-sleep 1
+# SIGTERM once the time loop runs (before it, the default action ends the process).
+while kill -0 $pid 2> /dev/null && ! grep -q "^Starting time loop" "$T/case/log" 2> /dev/null; do sleep 0.05; done
+sleep 0.3
 kill -TERM $pid 2> /dev/null
 wait $pid; code=$?
 [ $code -eq 1 ] || fail "SIGTERM: exit code $code, expected 1"
