@@ -6,7 +6,8 @@ function(sph_unit_test name)
     target_compile_definitions(${name} PRIVATE BOOST_TEST_DYN_LINK)
     set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
     add_test(NAME ${name} COMMAND ${name})
-    set_tests_properties(${name} PROPERTIES LABELS unit)
+    set_tests_properties(${name} PROPERTIES LABELS "unit;sanitize")
+    set_property(GLOBAL APPEND PROPERTY SPH_UNIT_TEST_TARGETS ${name})
 endfunction()
 
 file(GLOB UNIT_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*/*.cpp)
@@ -15,8 +16,41 @@ foreach(src ${UNIT_TEST_SOURCES})
     sph_unit_test(${stem} ${src})
 endforeach()
 
-# Smoke: every tutorial for a short physical time (its own dictionaries otherwise unchanged).
 set(SPH_TEST_WORK ${CMAKE_BINARY_DIR}/testRuns)
+
+if(SPH_SANITIZE)
+    # Under ASan + UBSan: the unit tests (above) and two short application runs, one of them a
+    # restart; any report aborts the program (-fno-sanitize-recover) and fails the test.
+    add_test(NAME sanitize_smoke_damBreak
+             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/smoke/smokeTutorial.sh ${CMAKE_BINARY_DIR}/bin
+                     ${PROJECT_SOURCE_DIR}/tutorials/damBreak ${SPH_TEST_WORK}/smoke 0.0005)
+    add_test(NAME sanitize_restart_couette
+             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/regression/restartExact.sh ${CMAKE_BINARY_DIR}/bin
+                     ${PROJECT_SOURCE_DIR}/tutorials/couette ${SPH_TEST_WORK}/restart 0.1 restart)
+    add_test(NAME sanitize_blowUp
+             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/regression/blowUp.sh ${CMAKE_BINARY_DIR}/bin
+                     ${PROJECT_SOURCE_DIR}/tutorials ${SPH_TEST_WORK}/blowUp)
+    set_tests_properties(sanitize_smoke_damBreak sanitize_restart_couette sanitize_blowUp
+                         PROPERTIES LABELS sanitize ENVIRONMENT
+                         "ASAN_OPTIONS=detect_leaks=1:abort_on_error=1;UBSAN_OPTIONS=print_stacktrace=1")
+    # What bin/setup builds here: the unit tests and the two applications these runs use.
+    get_property(units GLOBAL PROPERTY SPH_UNIT_TEST_TARGETS)
+    add_custom_target(sanitizeBuild DEPENDS ${units} couetteSPH damBreakSPH)
+    return()  # the rest (smoke, regression, validation) runs in the Release build only
+endif()
+
+# Sanitizers and fuzzing (builds made by bin/setup): the unit tests and short runs under
+# ASan + UBSan in build-asan/, and the dictionary fuzzer for SPH_FUZZ_SECONDS (default 60).
+set(SPH_FUZZ_SECONDS 60 CACHE STRING "Budget of the dictionary fuzzer in CTest, seconds")
+add_test(NAME sanitizers
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sanitize/runSanitized.sh ${PROJECT_SOURCE_DIR}/build-asan)
+set_tests_properties(sanitizers PROPERTIES LABELS sanitize TIMEOUT 900)
+add_test(NAME fuzzDictionary
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/runFuzz.sh ${PROJECT_SOURCE_DIR}/build-fuzz/fuzzDictionary
+                 ${PROJECT_SOURCE_DIR}/tutorials ${SPH_TEST_WORK}/fuzz ${SPH_FUZZ_SECONDS})
+set_tests_properties(fuzzDictionary PROPERTIES LABELS fuzz TIMEOUT 600)
+
+# Smoke: every tutorial for a short physical time (its own dictionaries otherwise unchanged).
 # name:physical time of the smoke run
 foreach(entry couette:0.2 poiseuille:0.2 damBreak:0.002 damBreakClosedTank:0.005
               ringCollision:2e-6 oscillatingPlate:0.002 periodicHill:0.02)
@@ -32,6 +66,44 @@ foreach(entry couette:0.2 poiseuille:0.2 damBreak:0.002 damBreakClosedTank:0.005
                      ${PROJECT_SOURCE_DIR}/tutorials/${tutorial} ${SPH_TEST_WORK}/threads ${smokeEnd})
     set_tests_properties(threadsIdentical_${tutorial} PROPERTIES LABELS smoke)
 endforeach()
+
+# Restart: 0 -> T equals 0 -> T/2 + restart -> T byte for byte (each app, one restart mode each);
+# a truncated checkpoint is refused and the previous one restarts.
+# The dam break runs at a/25 to t = 0.04 s, long enough for particles to change cells between
+# re-sorts (a restart that re-sorted at other steps than the uninterrupted run would differ).
+foreach(entry couette:0.2:restart poiseuille:0.2:latestTime damBreak:0.04:restartFrom
+              periodicHill:0.4:restart)
+    string(REPLACE ":" ";" parts ${entry})
+    list(GET parts 0 tutorial)
+    list(GET parts 1 restartEnd)
+    list(GET parts 2 restartMode)
+    set(edit true)
+    if(tutorial STREQUAL damBreak)
+        set(edit "sph_set constant/damBreakProperties dx 2.286e-3 && sph_set constant/damBreakProperties tankHeight 0.17145")
+    endif()
+    if(tutorial STREQUAL periodicHill)
+        set(edit "sph_set constant/periodicHillProperties resolution 10")
+    endif()
+    add_test(NAME restartExact_${tutorial}
+             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/regression/restartExact.sh ${CMAKE_BINARY_DIR}/bin
+                     ${PROJECT_SOURCE_DIR}/tutorials/${tutorial} ${SPH_TEST_WORK}/restart
+                     ${restartEnd} ${restartMode} ${edit})
+    set_tests_properties(restartExact_${tutorial} PROPERTIES LABELS regression)
+endforeach()
+
+# Blow-up: deliberately unstable runs stop within a few steps with the diagnosis and the last
+# good state (blowUp.pvd, checkpoints/blowUp_lastGood.h5).
+add_test(NAME blowUp
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/regression/blowUp.sh ${CMAKE_BINARY_DIR}/bin
+                 ${PROJECT_SOURCE_DIR}/tutorials ${SPH_TEST_WORK}/blowUp)
+set_tests_properties(blowUp PROPERTIES LABELS regression)
+
+# Output integrity: SIGKILL at random moments never leaves a half-written .pvd/.vtp/CSV and the
+# continued run equals the uninterrupted one; a full disk; SIGTERM writes a checkpoint.
+add_test(NAME outputIntegrity
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/regression/outputIntegrity.sh ${CMAKE_BINARY_DIR}/bin
+                 ${PROJECT_SOURCE_DIR}/tutorials ${SPH_TEST_WORK}/outputIntegrity)
+set_tests_properties(outputIntegrity PROPERTIES LABELS regression TIMEOUT 300)
 
 # Regression: every bad input gives its clear error and exit code 1.
 add_test(NAME badInputs

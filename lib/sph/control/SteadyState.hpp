@@ -17,6 +17,7 @@
 #include <cmath>
 #include <deque>
 #include <string>
+#include <vector>
 
 namespace sph::control
 {
@@ -69,6 +70,26 @@ public:
                "%), and between the window's halves the mean force changed by " + str(100 * fVar) +
                "% (allowed " + str(100 * c_.forceTolerance) + "%) and the mean kinetic energy by " +
                str(100 * eVar) + "% (allowed " + str(100 * c_.energyTolerance) + "%)";
+    }
+
+    // The window's samples as four arrays (time, bulk, force, energy), for checkpoints.
+    std::vector<std::vector<double>> save() const
+    {
+        std::vector<std::vector<double>> out(4);
+        for (const auto& s : samples_)
+        {
+            out[0].push_back(s.time);
+            out[1].push_back(s.bulk);
+            out[2].push_back(s.force);
+            out[3].push_back(s.energy);
+        }
+        return out;
+    }
+    void restore(const std::vector<double>& t, const std::vector<double>& b,
+                 const std::vector<double>& f, const std::vector<double>& e)
+    {
+        samples_.clear();
+        for (std::size_t k = 0; k < t.size(); ++k) samples_.push_back({t[k], b[k], f[k], e[k]});
     }
 
 private:

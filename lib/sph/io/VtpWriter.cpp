@@ -12,6 +12,8 @@
 #include <vtkPolyData.h>
 #include <vtkXMLPolyDataWriter.h>
 
+#include <cerrno>
+#include <csignal>
 #include <cstdio>
 #include <fstream>
 #include <iomanip>
@@ -52,6 +54,27 @@ VtpWriter::VtpWriter(fs::path caseDir, std::string caseName)
                          ec.message());
 }
 
+int VtpWriter::removeStaleTemporaries(const fs::path& folder)
+{
+    std::error_code ec;
+    if (!fs::is_directory(folder, ec)) return 0;
+    int removed = 0;
+    for (const auto& e : fs::directory_iterator(folder, ec))
+    {
+        const std::string name = e.path().filename().string();
+        const auto at = name.rfind(".tmp");
+        if (name.empty() || name[0] != '.' || at == std::string::npos || at + 4 >= name.size())
+            continue;
+        const std::string digits = name.substr(at + 4);
+        if (digits.size() > 9 || digits.find_first_not_of("0123456789") != std::string::npos) continue;
+        const long pid = std::stol(digits);
+        if (pid == static_cast<long>(::getpid())) continue;
+        if (::kill(static_cast<pid_t>(pid), 0) == 0 || errno != ESRCH) continue;  // still running
+        if (fs::remove(e.path(), ec)) ++removed;
+    }
+    return removed;
+}
+
 void VtpWriter::writeFileAtomically(const fs::path& path, const std::string& text)
 {
     const fs::path tmp = temporaryFor(path);
@@ -60,7 +83,14 @@ void VtpWriter::writeFileAtomically(const fs::path& path, const std::string& tex
         if (!out) throw FatalError("cannot write " + tmp.string());
         out << text;
         out.flush();
-        if (!out) throw FatalError("writing " + tmp.string() + " failed (disk full?)");
+        if (!out)
+        {
+            out.close();
+            std::error_code ec;
+            fs::remove(tmp, ec);
+            throw FatalError("writing " + path.string() + " failed (disk full?); the previous " +
+                             "version, if any, is kept");
+        }
     }
     renameInto(tmp, path);
 }
@@ -144,10 +174,27 @@ void VtpWriter::write(const ParticleSet<Dim>& ps, double time,
     writer->SetInputData(poly);
     writer->SetDataModeToAppended();
     writer->EncodeAppendedDataOff();
-    if (writer->Write() != 1) throw FatalError("cannot write " + tmp.string());
+    // A failure is reported below, as a FatalError; VTK's own error print would only repeat it.
+    const int warnings = vtkObject::GetGlobalWarningDisplay();
+    vtkObject::SetGlobalWarningDisplay(0);
+    const int ok = writer->Write();
+    vtkObject::SetGlobalWarningDisplay(warnings);
+    if (ok != 1 || writer->GetErrorCode() != 0)
+    {
+        std::error_code ec;
+        fs::remove(tmp, ec);
+        throw FatalError("cannot write " + path.string() + " (disk full?); the files written " +
+                         "before are complete and listed in " + caseName_ + ".pvd");
+    }
     renameInto(tmp, path);
 
     written_.emplace_back(time, "VTK/" + name.str());
+    writePvd();
+}
+
+void VtpWriter::resume(std::vector<std::pair<double, std::string>> written)
+{
+    written_ = std::move(written);
     writePvd();
 }
 

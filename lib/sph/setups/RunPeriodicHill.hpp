@@ -87,7 +87,7 @@ int runPeriodicHill(int argc, char** argv, const std::string& program, const std
 {
     return runApplication(argc, argv, program, description, [&](const io::ArgList& args) {
         io::CaseFiles files(args.caseDir());
-        auto settings = FluidRunSettings::read<Model>(files, program, /*nuElsewhere*/ true);
+        auto settings = FluidRunSettings::read<Model>(files, program, /*nuElsewhere*/ true, &args);
         const auto& hillDict = files.dict("constant/periodicHillProperties");
         const auto hill = PeriodicHillParameters::read(hillDict, settings.hOverDx);
         const auto run = PeriodicHillRunSettings::read(hillDict, hill);
@@ -192,7 +192,8 @@ int runPeriodicHill(int argc, char** argv, const std::string& program, const std
         io::CsvWriter history(files.dir() / "postProcessing" / "bulkVelocity.csv",
                               {"time", "step", "force", "bulkVolumeAverage", "bulkCrest",
                                "kineticEnergy", "fluidMass", "rhoMin", "rhoMax",
-                               "particlesBehindWalls"});
+                               "particlesBehindWalls"},
+                              settings.resumeAfter());
         std::optional<control::SteadyState> steady;
         if (run.steady) steady.emplace(*run.steady, hill.bulkVelocity);
         std::string steadyReason;
@@ -235,8 +236,35 @@ int runPeriodicHill(int argc, char** argv, const std::string& program, const std
                         s.reattachment ? str(*s.reattachment).c_str() : "none",
                         sampler.crestBulkVelocity(probe) / hill.bulkVelocity);
         };
+        // A checkpoint carries the controller, the steady-state window and this run's counters,
+        // so that a restart continues bit for bit.
+        const auto saveState = [&] {
+            io::StateMap m{{"controller", {controller.integral(), controller.force()}},
+                           {"hillCounters", {double(step), previousTime, lastSampled}}};
+            if (steady)
+            {
+                const auto w = steady->save();
+                m["steadyTime"] = w[0];
+                m["steadyBulk"] = w[1];
+                m["steadyForce"] = w[2];
+                m["steadyEnergy"] = w[3];
+            }
+            return m;
+        };
+        const auto restoreState = [&](const io::CheckpointState& c) {
+            const auto& ctl = c.get("controller", 2);
+            controller.restore(ctl[0], ctl[1]);
+            scene.terms().template get<terms::BodyForce<2>>().setForce(Vec<2>(ctl[1], 0.0));
+            const auto& counters = c.get("hillCounters", 3);
+            step = static_cast<long>(counters[0]);
+            previousTime = counters[1];
+            lastSampled = counters[2];
+            if (steady && c.has("steadyTime"))
+                steady->restore(c.get("steadyTime"), c.get("steadyBulk"), c.get("steadyForce"),
+                                c.get("steadyEnergy"));
+        };
         runFluidScene<Model>(scene, settings, files, limits, afterStep,
-                             [&] { return steadyReason; }, sample);
+                             [&] { return steadyReason; }, sample, saveState, restoreState);
         if (previousTime != lastSampled) sample(previousTime);
     });
 }
