@@ -9,7 +9,9 @@
 // One evaluation of the rates (computeRates) is, in order:
 //   1. per particle: p from rho (eq. 12), sigma = -p I + S (eq. 10), sigma / rho^2 (eq. 9) and,
 //      if the Model lists SolidArtificialStress, R_i in principal axes (eq. 20);
-//   2. cell list rebuilt (counting sort);
+//   2. cell list rebuilt (counting sort); with 'velocityGradient kernelCorrected', a first
+//      neighbour pass for every particle's kernel normalisation B_i^{-1}, which the corrected
+//      momentum equation needs for both particles of a pair (VelocityGradient, SolidMomentum);
 //   3. ONE fused neighbour loop in gather form over the listed pair terms (continuity, momentum,
 //      velocity gradient, artificial viscosity, artificial stress, XSPH), then the per-particle
 //      terms and the 'finish' terms (the Jaumann stress rate from the summed velocity gradient).
@@ -23,6 +25,7 @@
 #include "sph/terms/PairGeometry.hpp"
 #include "sph/terms/SolidArtificialStress.hpp"
 #include "sph/terms/SolidFieldView.hpp"
+#include "sph/terms/VelocityGradient.hpp"
 #include "sph/terms/XsphCorrection.hpp"
 
 #include <array>
@@ -62,12 +65,17 @@ public:
         cells_.build(particles_.x, particles_.size(), domain_, kernel_.support());
         rates_.resize(particles_.realCount());
 
-        const terms::SolidFieldView<Dim> f(particles_, S_.data(), stressRho2_.data(),
-                                           hasArtificialStress ? artificial_.data() : nullptr);
+        terms::SolidFieldView<Dim> f(particles_, S_.data(), stressRho2_.data(),
+                                     hasArtificialStress ? artificial_.data() : nullptr);
         const std::size_t nReal = particles_.realCount();
         const Real support2 = kernel_.support() * kernel_.support();
         const auto& sorted = cells_.sortedIndex();
         const long nCells = static_cast<long>(cells_.cellCount());
+        if (correctsMomentum())
+        {
+            computeNormalisation();
+            f.normInv = normInv_.data();
+        }
 
 #pragma omp parallel for schedule(static)
         for (long c = 0; c < nCells; ++c)
@@ -102,6 +110,16 @@ public:
             }
         }
     }
+
+    // Whether the momentum equation uses the kernel normalisation (velocityGradient kernelCorrected).
+    bool correctsMomentum() const
+    {
+        if constexpr (Terms::template has<terms::VelocityGradient>())
+            return terms_.template get<terms::VelocityGradient>().correctsMomentum();
+        else
+            return false;
+    }
+    const std::vector<Tensor<Dim>>& normalisationInverse() const { return normInv_; }
 
     // Reorder the real particles by cell (ids, stresses and body labels go with them).
     void sortByCell()
@@ -155,6 +173,42 @@ public:
     Boundary& boundary() { return boundary_; }
 
 private:
+    // B_i^{-1}, B_i = sum_j (m_j / rho_j) (r_j - r_i) (x) grad_i W_ij over all neighbours (fixed
+    // ones included), for every real particle; needs the cell list of this evaluation.
+    void computeNormalisation()
+    {
+        const std::size_t nReal = particles_.realCount();
+        normInv_.resize(nReal);
+        const Real support2 = kernel_.support() * kernel_.support();
+        const auto& sorted = cells_.sortedIndex();
+        const long nCells = static_cast<long>(cells_.cellCount());
+#pragma omp parallel for schedule(static)
+        for (long c = 0; c < nCells; ++c)
+        {
+            std::array<std::size_t, CellList<Dim>::ipow3()> near;
+            int nNear = 0;
+            cells_.forEachNeighbourCell(c, [&](std::size_t nc) { near[nNear++] = nc; });
+            for (std::size_t k = cells_.cellStart(c); k < cells_.cellStart(c + 1); ++k)
+            {
+                const std::size_t i = sorted[k];
+                if (i >= nReal) continue;
+                Tensor<Dim> B = Tensor<Dim>::Zero();
+                for (int n = 0; n < nNear; ++n)
+                    for (std::size_t kj = cells_.cellStart(near[n]); kj < cells_.cellStart(near[n] + 1); ++kj)
+                    {
+                        const std::size_t j = sorted[kj];
+                        const Vec<Dim> rij = domain_.separation(particles_.x[i], particles_.x[j]);
+                        const Real r2 = rij.squaredNorm();
+                        if (r2 >= support2 || r2 == 0.0) continue;
+                        const Real r = std::sqrt(r2);
+                        B.noalias() -= (particles_.m[j] / particles_.rho[j]) *
+                                       (rij * kernel_.gradient(rij, r).transpose());
+                    }
+                normInv_[i] = terms::VelocityGradient::normalisationInverse<Dim>(B);
+            }
+        }
+    }
+
     void updateStress()
     {
         const std::size_t n = particles_.realCount();
@@ -182,7 +236,7 @@ private:
     Terms terms_;
     Boundary boundary_;
     CellList<Dim> cells_;
-    std::vector<Tensor<Dim>> S_, stressRho2_, artificial_;
+    std::vector<Tensor<Dim>> S_, stressRho2_, artificial_, normInv_;
     std::vector<SceneRates> rates_;
 };
 

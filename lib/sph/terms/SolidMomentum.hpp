@@ -7,7 +7,16 @@
 // sigma the pair force is not central, so angular momentum is conserved only approximately
 // (Gray, Monaghan & Swift 2001; measured in validation/ringCollision).
 //
-// Usage: always on in a solid Model (no dictionary entry).
+// With 'velocityGradient kernelCorrected' (VelocityGradient) the stress is multiplied by the
+// inverse kernel normalisation of each particle, B^{-1} (Bonet & Lok 1999; the momentum
+// equation of total-Lagrangian corrected SPH, SPHinXsys/TrixiParticles):
+//   dv_i/dt = sum_j m_j (sigma_i B_i^{-T} / rho_i^2 + sigma_j B_j^{-T} / rho_j^2) grad_i W_ij,
+// the adjoint of the corrected velocity gradient (the pair term stays antisymmetric: linear
+// momentum is still conserved to round-off). Without it the surface rows of a plate, where
+// the kernel is cut off (B_xx about 0.77 at h = 1.3 dx), transmit about a quarter less
+// stress; in bending those rows carry most of the stiffness (validation/oscillatingPlate).
+//
+// Usage: always on in a solid Model (no dictionary entry of its own).
 #pragma once
 
 #include "sph/terms/PairGeometry.hpp"
@@ -30,7 +39,12 @@ public:
     void pair(const SolidFieldView<Dim>& f, std::size_t i, std::size_t j,
               const PairGeometry<Dim>& g, Rates<Dim>& rates) const
     {
-        rates.dvdt.noalias() += f.m[j] * ((f.stressRho2[i] + f.stressRho2[j]) * g.gradW);
+        if (f.normInv)
+            rates.dvdt.noalias() += f.m[j] * ((f.stressRho2[i] * f.normInv[i].transpose() +
+                                               f.stressRho2[j] * f.normInv[j].transpose()) *
+                                              g.gradW);
+        else
+            rates.dvdt.noalias() += f.m[j] * ((f.stressRho2[i] + f.stressRho2[j]) * g.gradW);
     }
 };
 

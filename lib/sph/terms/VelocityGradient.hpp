@@ -15,7 +15,15 @@
 // Fixed (clamp) neighbours take part with their own (zero) velocity, which is how a clamp holds
 // a plate. The finish stage must run before HookeJaumannRate's (list it first in the Model).
 //
-// Usage (system/sphSchemes):  velocityGradient standard;   // the seed's (default); or corrected
+// 'kernelCorrected' is 'corrected' plus the same B^{-1} in the momentum equation
+// (SolidMomentum): the scene then computes B_i^{-1} of every particle in a pass before the
+// force loop (SolidScene). The pair of corrected gradient and corrected momentum equation is
+// the linearisation of total-Lagrangian corrected SPH; the standard pair leaves the plate's
+// surface rows too soft (validation/oscillatingPlate).
+//
+// Usage (system/sphSchemes):  velocityGradient standard;   // the seed's (default); or
+//                             velocityGradient corrected;  // B^{-1} in grad v only
+//                             velocityGradient kernelCorrected;  // and in the momentum eq.
 #pragma once
 
 #include "sph/terms/FieldView.hpp"
@@ -23,6 +31,7 @@
 #include "sph/terms/TermContext.hpp"
 
 #include <cmath>
+#include <string>
 
 namespace sph::terms
 {
@@ -33,15 +42,18 @@ public:
     static constexpr const char* name = "velocityGradient";
     static constexpr bool needsW = false;
 
-    explicit VelocityGradient(bool corrected = false) : corrected_(corrected) {}
+    explicit VelocityGradient(bool corrected = false, bool momentum = false)
+        : corrected_(corrected || momentum), momentum_(momentum)
+    {
+    }
 
     template <int Dim>
     static VelocityGradient fromCase(const TermContext<Dim>& c)
     {
-        bool corrected = false;
+        std::string word = "standard";
         if (c.schemes && c.schemes->found("velocityGradient"))
-            corrected = c.schemes->getWord("velocityGradient", {"standard", "corrected"}) == "corrected";
-        return VelocityGradient(corrected);
+            word = c.schemes->getWord("velocityGradient", {"standard", "corrected", "kernelCorrected"});
+        return VelocityGradient(word != "standard", word == "kernelCorrected");
     }
 
     template <int Dim>
@@ -57,14 +69,23 @@ public:
     void finish(const F&, std::size_t, SolidRates<Dim>& rates) const
     {
         if (!corrected_) return;
-        const Real det = rates.gradVNormalisation.determinant();
-        if (std::abs(det) > 0.05) rates.gradV = rates.gradV * rates.gradVNormalisation.inverse();
+        rates.gradV = rates.gradV * normalisationInverse<Dim>(rates.gradVNormalisation);
     }
 
     bool corrected() const { return corrected_; }
+    bool correctsMomentum() const { return momentum_; }
+
+    // B_i^{-1} from the summed normalisation B_i = sum_j V_j (r_j - r_i) (x) grad_i W_ij, or I
+    // where B_i is near singular (the same fallback as the gradient's).
+    template <int Dim>
+    static Tensor<Dim> normalisationInverse(const Tensor<Dim>& B)
+    {
+        const Real det = B.determinant();
+        return std::abs(det) > 0.05 ? Tensor<Dim>(B.inverse()) : Tensor<Dim>(Tensor<Dim>::Identity());
+    }
 
 private:
-    bool corrected_;
+    bool corrected_, momentum_;
 };
 
 } // namespace sph::terms

@@ -337,3 +337,60 @@ BOOST_AUTO_TEST_CASE(materialConstantsAndEquationOfState)
         BOOST_CHECK_THROW(solid::ElasticMaterial::read(io::Dictionary::fromString(bad, "s")),
                           FatalError);
 }
+
+// ---- kernel-corrected pair (issue 5, oscillating plate) -------------------------------------
+
+// The work the momentum equation does, sum_i m_i v_i . dv_i/dt, must be minus the stress power
+// sum_i V_i sigma_i : L_i of the velocity gradient the stress rate is built from (the discrete
+// form of int sigma : grad v = -int v . div sigma on a traction-free body): otherwise the scheme
+// creates or destroys elastic energy, and its stiffness is not that of its own strain measure.
+// On an irregular cloud of uniform density: the standard pair (eq. 9 with the seed's gradient)
+// and the kernelCorrected pair (B^{-1} in both) balance to round-off; the gradient corrected
+// alone ('corrected', the only corrected option before) does not.
+BOOST_AUTO_TEST_CASE(correctedMomentumIsTheAdjointOfTheCorrectedGradient)
+{
+    std::mt19937 gen(7);
+    std::uniform_real_distribution<Real> jitter(-0.25, 0.25), u(-1.0, 1.0);
+    SolidParticles sp;
+    for (int j = 0; j < 6; ++j)
+        for (int i = 0; i < 12; ++i)
+        {
+            Tensor<2> sigma;
+            sigma << u(gen), u(gen), 0, u(gen);
+            sigma(1, 0) = sigma(0, 1);
+            sp.add(Vec<2>(i + jitter(gen), j + jitter(gen)), Vec<2>(u(gen), u(gen)), 1.0, 1.0, sigma);
+        }
+    const std::size_t n = sp.ps.size();
+    const VelocityGradient standard(false), gradientOnly(true), both(true, true);
+    BOOST_TEST(!gradientOnly.correctsMomentum());
+    BOOST_TEST(both.correctsMomentum());
+    std::vector<Tensor<2>> Binv(n);
+    for (std::size_t i = 0; i < n; ++i)
+        Binv[i] = VelocityGradient::normalisationInverse<2>(sp.sum(both, i).gradVNormalisation);
+    const SolidMomentum momentum;
+    // work + stress power, relative to the stress power
+    auto imbalance = [&](const VelocityGradient& grad, bool correctMomentum) {
+        auto f = sp.view();
+        if (correctMomentum) f.normInv = Binv.data();
+        Real work = 0, power = 0;
+        for (std::size_t i = 0; i < n; ++i)
+        {
+            SolidRates<2> r;
+            for (std::size_t j = 0; j < n; ++j)
+            {
+                if (j == i) continue;
+                const auto g = sp.geometry(i, j);
+                if (g.r >= sp.W.support()) continue;
+                grad.pair(f, i, j, g, r);
+                momentum.pair(f, i, j, g, r);
+            }
+            grad.finish(f, i, r);
+            work += sp.ps.m[i] * sp.ps.v[i].dot(r.dvdt);
+            power += sp.ps.m[i] / sp.ps.rho[i] * (sp.S[i].cwiseProduct(r.gradV)).sum();
+        }
+        return std::abs(work + power) / std::abs(power);
+    };
+    BOOST_TEST(imbalance(standard, false) < 1e-12);
+    BOOST_TEST(imbalance(both, true) < 1e-12);
+    BOOST_TEST(imbalance(gradientOnly, false) > 1e-2);
+}
