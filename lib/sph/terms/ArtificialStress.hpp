@@ -6,6 +6,17 @@
 // Monaghan (2000, J. Comput. Phys. 159, 290) uses |p_i|, a repulsion between particles that
 // grows as they clump (PHYSICS-NOTES). Tested: two particles in tension are pushed apart.
 //
+// Pairs with a boundary particle (seed §4.2: Wall, WallInterface) get no artificial stress: the
+// term acts between the fluid's particles (and their ghosts, which mirror the fluid lattice).
+// phi = W(r)/W(dx0) is 1 at the lattice spacing only; a boundary particle is not on the fluid's
+// lattice (the first fluid row sits dx0/2 from the wall surface, its two nearest interface
+// particles 0.71 dx0 away: phi^4 = 4.9, phi^8 = 25 at rest), so applied there the term was a
+// standing repulsion, 5 (n 4) to 25 (n 8) times the bulk's, switched on whenever the near-wall
+// fluid's pressure dipped below 0. In tutorials/damBreak (a/50, zeta1 0.02, xi 0.3, n 4) it drove
+// a pressure oscillation of the first fluid rows that grew from 0.7 to 11 kPa rms in 8 ms and
+// blew the run up at t = 0.019 s; fluid pairs only, the near-wall rows stay as without the term
+// (validation/damBreak/README.md). Walls keep the fluid out through the pressure term.
+//
 // Usage (system/sphSchemes):  artificialStress { xi 0.3; n 4; }    // or: off
 #pragma once
 
@@ -68,6 +79,7 @@ public:
               Rates<Dim>& rates) const
     {
         if (xi_ == 0.0) return;
+        if (isBoundaryParticle(f.type[i]) || isBoundaryParticle(f.type[j])) return;  // see top
         const Real Rij = factor(f.p[i], f.rho[i]) + factor(f.p[j], f.rho[j]);
         if (Rij == 0.0) return;
         const Real phi = g.W * invW0_;
@@ -79,6 +91,12 @@ public:
     bool active() const { return xi_ > 0; }
 
 private:
+    static bool isBoundaryParticle(int type)
+    {
+        return type == static_cast<int>(ParticleType::Wall) ||
+               type == static_cast<int>(ParticleType::WallInterface);
+    }
+
     Real factor(Real p, Real rho) const { return p < 0.0 ? xi_ * (-p) / (rho * rho) : 0.0; }
 
     Real xi_;
