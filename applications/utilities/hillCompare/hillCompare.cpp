@@ -45,6 +45,40 @@ double argValue(int& k, int argc, char** argv)
     }
 }
 
+// The sample time directories under postProcessing/sample, oldest first.
+std::vector<fs::path> sampleTimes(const fs::path& caseDir)
+{
+    const fs::path dir = caseDir / "postProcessing" / "sample";
+    std::map<double, fs::path> found;
+    if (fs::is_directory(dir))
+        for (const auto& e : fs::directory_iterator(dir))
+        {
+            char* end = nullptr;
+            const std::string name = e.path().filename().string();
+            const double t = std::strtod(name.c_str(), &end);
+            if (end == name.c_str() + name.size() && fs::exists(e.path() / "lowerWall.csv")) found[t] = e.path();
+        }
+    std::vector<fs::path> out;
+    for (const auto& [t, p] : found) out.push_back(p);
+    return out;
+}
+
+// Column 'name' of 'file' averaged over the same file in each of 'dirs' (same rows in each).
+std::vector<double> averaged(const std::vector<fs::path>& dirs, const std::string& file, const std::string& name)
+{
+    std::vector<double> sum;
+    for (const auto& d : dirs)
+    {
+        const auto c = io::CsvTable(d / file).column(name);
+        if (sum.empty()) sum.assign(c.size(), 0.0);
+        if (c.size() != sum.size())
+            throw FatalError((d / file).string() + ": " + std::to_string(c.size()) + " rows, the other samples " +
+                             std::to_string(sum.size()));
+        for (std::size_t k = 0; k < c.size(); ++k) sum[k] += c[k] / double(dirs.size());
+    }
+    return sum;
+}
+
 // The newest time directory under postProcessing/sample.
 fs::path latestSample(const fs::path& caseDir)
 {
@@ -78,6 +112,7 @@ int main(int argc, char** argv)
         std::string mesh = "200x100", label;
         double profileTol = 0.05, separationTol = 0.15, reattachmentTol = 0.05, forceTol = 0.05;
         bool analytic = false;
+        int average = 1;
         for (int k = 1; k < argc; ++k)
         {
             const std::string a = argv[k];
@@ -91,15 +126,17 @@ int main(int argc, char** argv)
             else if (a == "-reattachmentTolerance") reattachmentTol = argValue(k, argc, argv);
             else if (a == "-forceTolerance") forceTol = argValue(k, argc, argv);
             else if (a == "-analytic") analytic = true;
+            else if (a == "-average") average = static_cast<int>(argValue(k, argc, argv));
             else if (a == "-help")
             {
                 std::cout << "Usage: hillCompare [-case DIR] -reference DIR [-mesh 200x100] [-time T]\n"
                              "       [-label NAME] [-profileTolerance 0.05] [-separationTolerance 0.15]\n"
-                             "       [-reattachmentTolerance 0.05]\n"
+                             "       [-reattachmentTolerance 0.05] [-average K]\n"
                              "   or: hillCompare [-case DIR] -analytic [-profileTolerance 0.05] [-forceTolerance 0.05]\n"
                              "Compares a periodicHillSPH run's last sample with the reference's\n"
                              "profiles_Re<Re>_<mesh>.csv and summary.csv (tolerances: RMS velocity in\n"
-                             "U_b, separation in h, reattachment relative).\n";
+                             "U_b, separation in h, reattachment relative). -average K: the mean of the\n"
+                             "last K samples (ending at -time T if given), for the time-averaged steady flow.\n";
                 return 0;
             }
             else throw FatalError("unknown option '" + a + "' (see -help)");
@@ -160,10 +197,23 @@ int main(int argc, char** argv)
             return pass ? 0 : 1;
         }
 
+        // The samples averaged: the last 'average' ones up to sampleDir.
+        std::vector<fs::path> dirs;
+        {
+            const auto all = sampleTimes(caseDir);
+            std::size_t last = all.size();
+            for (std::size_t k = 0; k < all.size(); ++k)
+                if (fs::equivalent(all[k], sampleDir)) last = k + 1;
+            if (average < 1 || std::size_t(average) > last)
+                throw FatalError("-average " + std::to_string(average) + ": only " + std::to_string(last) +
+                                 " sample time(s) up to " + sampleDir.string());
+            dirs.assign(all.begin() + (last - average), all.begin() + last);
+        }
         const io::CsvTable ref(reference / ("profiles_Re" + reName + "_" + mesh + ".csv"));
         const io::CsvTable sph(sampleDir / "profiles.csv");
         const auto rx = ref.column("xh"), ry = ref.column("yh"), ru = ref.column("u"), rv = ref.column("v");
-        const auto sx = sph.column("xh"), sy = sph.column("yh"), su = sph.column("u"), sv = sph.column("v");
+        const auto sx = sph.column("xh"), sy = sph.column("yh");
+        const auto su = averaged(dirs, "profiles.csv", "u"), sv = averaged(dirs, "profiles.csv", "v");
         if (rx.size() != sx.size())
             throw FatalError((sampleDir / "profiles.csv").string() + ": " + std::to_string(sx.size()) +
                              " points, the reference has " + std::to_string(rx.size()) +
@@ -207,7 +257,7 @@ int main(int argc, char** argv)
                              " on mesh " + mesh);
         // From the near-wall velocity itself, by the sampler's own rule (findSeparation).
         const io::CsvTable wall(sampleDir / "lowerWall.csv");
-        const auto points = functionObjects::findSeparation(wall.column("xh"), wall.column("ut"));
+        const auto points = functionObjects::findSeparation(wall.column("xh"), averaged(dirs, "lowerWall.csv", "ut"));
         const double sphSep = points.separation.value_or(NAN), sphRea = points.reattachment.value_or(NAN);
         const double sepErr = std::abs(sphSep - refSep);
         const double reaErr = std::abs(sphRea - refRea) / refRea;
@@ -217,9 +267,9 @@ int main(int argc, char** argv)
         // NaN (no separation found) fails every comparison.
         const bool pass = rmsVel <= profileTol && sepErr <= separationTol && reaErr <= reattachmentTol;
 
-        std::printf("hillCompare: %s, Re_h %s, sample %s, reference OpenFOAM %s\n",
+        std::printf("hillCompare: %s, Re_h %s, sample %s (mean of %d sample(s) from %s), reference OpenFOAM %s\n",
                     label.empty() ? caseDir.string().c_str() : label.c_str(), reName.c_str(),
-                    sampleDir.string().c_str(), mesh.c_str());
+                    sampleDir.string().c_str(), average, dirs.front().filename().string().c_str(), mesh.c_str());
         std::printf("  station x/h   RMS(u-u_ref)  RMS(v-v_ref)   [U_b]\n");
         {
             io::CsvWriter csv(caseDir / "postProcessing" / "hillProfileErrors.csv", {"xh", "rmsU", "rmsV", "rmsVelocity"});
