@@ -8,7 +8,7 @@
 #include "sph/io/Checkpoint.hpp"
 #include "sph/particles/ParticleSet.hpp"
 
-#include <algorithm>
+#include <map>
 #include <string>
 
 namespace sph
@@ -47,17 +47,18 @@ ParticleSet<Dim> restoreParticles(const io::CheckpointData& d, const ParticleSet
                                               std::to_string(Dim) + "-dimensional");
     const std::size_t n = d.particleCount;
     const auto& type = d.integerField("type");
-    std::size_t countHere[4] = {0, 0, 0, 0}, countThere[4] = {0, 0, 0, 0};
-    for (std::size_t i = 0; i < expected.realCount(); ++i)
-        ++countHere[static_cast<std::size_t>(expected.type[i]) & 3u];
+    // As many particles of each type as the case generates (any type but ghosts, which are
+    // never stored).
+    std::map<std::int64_t, std::size_t> countHere, countThere;
+    for (std::size_t i = 0; i < expected.realCount(); ++i) ++countHere[expected.type[i]];
     for (auto t : type)
     {
-        if (t < 0 || t > 3 || t == static_cast<int>(ParticleType::Ghost))
+        if (t < 0 || t > 1000 || t == static_cast<int>(ParticleType::Ghost))
             throw FatalError(d.source, 0, "type", "particle type " + std::to_string(t) +
                                                       " cannot be in a checkpoint");
         ++countThere[t];
     }
-    if (n != expected.realCount() || !std::equal(countHere, countHere + 4, countThere))
+    if (n != expected.realCount() || countHere != countThere)
         throw FatalError(d.source, 0, "",
                          "the checkpoint holds " + std::to_string(n) +
                              " particles, the case generates " +
