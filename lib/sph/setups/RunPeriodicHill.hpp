@@ -205,7 +205,8 @@ int runPeriodicHill(int argc, char** argv, const std::string& program, const std
             ++step;
             const Real dt = t - previousTime;
             previousTime = t;
-            const Real force = controller.update(volumeAverageBulk(), dt);
+            const Real bulk = volumeAverageBulk();  // also the monitor's, below
+            const Real force = controller.update(bulk, dt);
             scene.terms().template get<terms::BodyForce<2>>().setForce(Vec<2>(force, 0.0));
             if (step % run.monitorInterval != 0) return;
             const auto& ps = scene.particles();
@@ -217,7 +218,6 @@ int runPeriodicHill(int argc, char** argv, const std::string& program, const std
             for (std::size_t i = 0; i < ps.realCount(); ++i)
                 behind += ps.type[i] == static_cast<int>(ParticleType::Fluid) &&
                           scene.boundary().crossed(ps.x[i]);
-            const Real bulk = volumeAverageBulk();
             history.row({t, double(step), force, bulk, crest, summary.kineticEnergy,
                          summary.mass, summary.rhoMin, summary.rhoMax, double(behind)});
             // The bulk-velocity condition uses the flow-rate measure the controller holds; the
