@@ -6,6 +6,8 @@
 
 #include "sph/boundary/GhostWalls.hpp"
 #include "sph/eos/Tait.hpp"
+#include "sph/integrators/IntegratorChoice.hpp"
+#include "sph/integrators/Leapfrog.hpp"
 #include "sph/integrators/PredictorCorrector.hpp"
 #include "sph/kernels/CubicSpline.hpp"
 #include "sph/terms/ContinuityEquation.hpp"
@@ -22,5 +24,7 @@ struct CouetteModel
                                        sph::terms::PressureGradient,
                                        sph::terms::MorrisViscosity>;
     using Boundary = sph::boundary::GhostWalls<dim>;
-    using Integrator = sph::integrators::PredictorCorrector<dim>;
+    // timeIntegration predictorCorrector (seed §4, the default) or leapfrog (one evaluation a step)
+    using Integrator = sph::integrators::IntegratorChoice<sph::integrators::PredictorCorrector<dim>,
+                                                          sph::integrators::Leapfrog<dim>>;
 };

@@ -8,6 +8,8 @@
 
 #include "sph/boundary/BoundaryParticles.hpp"
 #include "sph/eos/Tait.hpp"
+#include "sph/integrators/IntegratorChoice.hpp"
+#include "sph/integrators/Leapfrog.hpp"
 #include "sph/integrators/PredictorCorrector.hpp"
 #include "sph/kernels/CubicSpline.hpp"
 #include "sph/terms/ArtificialStress.hpp"
@@ -32,5 +34,7 @@ struct DamBreakModel
                                        sph::terms::XsphCorrection,
                                        sph::terms::BodyForce<dim>>;
     using Boundary = sph::boundary::BoundaryParticles<dim>;
-    using Integrator = sph::integrators::PredictorCorrector<dim>;
+    // timeIntegration predictorCorrector (seed §4, the default) or leapfrog (one evaluation a step)
+    using Integrator = sph::integrators::IntegratorChoice<sph::integrators::PredictorCorrector<dim>,
+                                                          sph::integrators::Leapfrog<dim>>;
 };

@@ -5,6 +5,8 @@
 
 #include "sph/boundary/GhostWalls.hpp"
 #include "sph/eos/Tait.hpp"
+#include "sph/integrators/IntegratorChoice.hpp"
+#include "sph/integrators/Leapfrog.hpp"
 #include "sph/integrators/PredictorCorrector.hpp"
 #include "sph/kernels/CubicSpline.hpp"
 #include "sph/terms/BodyForce.hpp"
@@ -23,5 +25,7 @@ struct PoiseuilleModel
                                        sph::terms::MorrisViscosity,
                                        sph::terms::BodyForce<dim>>;
     using Boundary = sph::boundary::GhostWalls<dim>;
-    using Integrator = sph::integrators::PredictorCorrector<dim>;
+    // timeIntegration predictorCorrector (seed §4, the default) or leapfrog (one evaluation a step)
+    using Integrator = sph::integrators::IntegratorChoice<sph::integrators::PredictorCorrector<dim>,
+                                                          sph::integrators::Leapfrog<dim>>;
 };

@@ -70,9 +70,9 @@ private:
         const std::size_t n = ps.realCount();
         // dx/dt is read for all particles before any velocity changes (XSPH reads neighbours).
         positionRate_.resize(n);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n > 1024)
         for (std::size_t i = 0; i < n; ++i) positionRate_[i] = scene.positionRate(i);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n > 1024)
         for (std::size_t i = 0; i < n; ++i)
         {
             if (scene.movesParticle(i))

@@ -6,7 +6,12 @@
 // Along periodic axes the grid spans exactly the periodic length and neighbour cells wrap
 // (minimum image); along other axes it spans the particles' bounding box.
 // forEachNeighbourCell() visits each distinct neighbour cell once, also when a periodic axis
-// has fewer than three cells.
+// has fewer cells than the stencil is wide.
+//
+// Reach r: cells of support / r, so the neighbours of a particle lie in the (2r + 1)^Dim cells
+// around its own. r = 1 (3 x 3 cells of the support in 2D) tests 9 s^2 candidates for the
+// pi s^2 inside the support (35%); r = 2 (5 x 5 cells of half the support) 6.25 s^2 (50%),
+// fewer distance tests and fewer mispredicted branches for a few more cell ranges.
 #pragma once
 
 #include "sph/core/Format.hpp"
@@ -20,21 +25,35 @@
 #include <cstddef>
 #include <limits>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace sph
 {
 
-template <int Dim>
+template <int Dim, int Reach = 1>
 class CellList
 {
+    static_assert(Reach >= 1 && Reach <= 3, "CellList: reach 1 to 3 cells per support");
+
 public:
-    // Bin positions x[0..n) into cells of at least 'minCellSize'.
+    static constexpr int width = 2 * Reach + 1;  // cells across the stencil
+    // Cells in the stencil around a cell: (2 Reach + 1)^Dim.
+    static constexpr int stencilSize()
+    {
+        int s = 1;
+        for (int a = 0; a < Dim; ++a) s *= width;
+        return s;
+    }
+    static constexpr int ipow3() { return stencilSize(); }  // the name of Reach 1
+
+    // Bin positions x[0..n) into cells of at least 'minCellSize' / Reach ('minCellSize' is the
+    // interaction radius).
     void build(const std::vector<Vec<Dim>>& x, std::size_t n, const Domain<Dim>& domain,
                Real minCellSize)
     {
         domain_ = domain;
-        setUpGrid(x, n, minCellSize);
+        setUpGrid(x, n, minCellSize / Reach);
 
         const std::size_t nCells = cellCount();
         cellStart_.assign(nCells + 1, 0);
@@ -66,28 +85,94 @@ public:
     void forEachNeighbourCell(std::size_t c, F&& f) const
     {
         std::array<int, Dim> base = unflatten(c);
-        std::array<std::size_t, ipow3()> seen{};
+        std::array<std::size_t, stencilSize()> seen{};
         int nSeen = 0;
-        for (int k = 0; k < ipow3(); ++k)
+        for (int k = 0; k < stencilSize(); ++k)
         {
             std::array<int, Dim> ijk;
             int code = k;
             bool inside = true;
             for (int a = 0; a < Dim; ++a)
             {
-                int idx = base[a] + (code % 3) - 1;
-                code /= 3;
+                int idx = base[a] + (code % width) - Reach;
+                code /= width;
                 if (domain_.periodic[a]) idx = (idx + cells_[a]) % cells_[a];
                 else if (idx < 0 || idx >= cells_[a]) inside = false;
                 ijk[a] = idx;
             }
             if (!inside) continue;
             const std::size_t nc = flatten(ijk);
-            if (std::find(seen.begin(), seen.begin() + nSeen, nc) != seen.begin() + nSeen)
-                continue;
-            seen[nSeen++] = nc;
+            // Only a periodic axis narrower than the stencil can list a cell twice.
+            if (wraps_)
+            {
+                if (std::find(seen.begin(), seen.begin() + nSeen, nc) != seen.begin() + nSeen)
+                    continue;
+                seen[nSeen++] = nc;
+            }
             f(nc);
         }
+    }
+
+    // The sortedIndex() ranges [begin, end) of the particles in the cells around cell c: the
+    // stencil's cells in index order, consecutive cells (a row along axis 0) merged into one
+    // range, so a neighbour loop runs over 2 Reach + 1 ranges in 2D instead of (2 Reach + 1)^2.
+    // Returns the number of ranges written to 'ranges'.
+    int neighbourRanges(std::size_t c,
+                        std::array<std::pair<std::size_t, std::size_t>, stencilSize()>& ranges) const
+    {
+        int n = 0;
+        if (wraps_)
+        {
+            // Rare (a periodic axis narrower than the stencil): cell by cell, duplicates removed.
+            std::size_t last = std::numeric_limits<std::size_t>::max();
+            forEachNeighbourCell(c, [&](std::size_t nc) {
+                if (n > 0 && nc == last + 1) ranges[n - 1].second = cellStart_[nc + 1];
+                else ranges[n++] = {cellStart_[nc], cellStart_[nc + 1]};
+                last = nc;
+            });
+            return n;
+        }
+        const std::array<int, Dim> base = unflatten(c);
+        // Along axis 0 the stencil's cells are consecutive: one range, or two where a periodic
+        // axis 0 wraps around.
+        const int lo0 = base[0] - Reach, hi0 = base[0] + Reach;
+        int rowLo[2], rowHi[2], nRow = 0;
+        if (domain_.periodic[0] && lo0 < 0)
+        {
+            rowLo[nRow] = lo0 + cells_[0]; rowHi[nRow++] = cells_[0] - 1;
+            rowLo[nRow] = 0; rowHi[nRow++] = hi0;
+        }
+        else if (domain_.periodic[0] && hi0 >= cells_[0])
+        {
+            rowLo[nRow] = lo0; rowHi[nRow++] = cells_[0] - 1;
+            rowLo[nRow] = 0; rowHi[nRow++] = hi0 - cells_[0];
+        }
+        else
+        {
+            rowLo[nRow] = std::max(lo0, 0); rowHi[nRow++] = std::min(hi0, cells_[0] - 1);
+        }
+        // The other axes: every combination of offsets -Reach..Reach.
+        int rows = 1;
+        for (int a = 1; a < Dim; ++a) rows *= width;
+        for (int k = 0; k < rows; ++k)
+        {
+            std::size_t offset = 0, stride = static_cast<std::size_t>(cells_[0]);
+            bool inside = true;
+            int code = k;
+            for (int a = 1; a < Dim; ++a)
+            {
+                int idx = base[a] + (code % width) - Reach;
+                code /= width;
+                if (domain_.periodic[a]) idx = (idx + cells_[a]) % cells_[a];
+                else if (idx < 0 || idx >= cells_[a]) { inside = false; break; }
+                offset += stride * static_cast<std::size_t>(idx);
+                stride *= static_cast<std::size_t>(cells_[a]);
+            }
+            if (!inside) continue;
+            for (int r = 0; r < nRow; ++r)
+                ranges[n++] = {cellStart_[offset + rowLo[r]], cellStart_[offset + rowHi[r] + 1]};
+        }
+        return n;
     }
 
     // Call f(j) for every particle j in the cells around particle position cell c.
@@ -99,7 +184,6 @@ public:
         });
     }
 
-    static constexpr int ipow3() { return Dim == 1 ? 3 : (Dim == 2 ? 9 : 27); }
 
     // The cell holding position p, clamped to the grid (also used for sampling probes).
     std::size_t cellIndex(const Vec<Dim>& p) const
@@ -153,6 +237,8 @@ private:
                 size_[a] = minCellSize;
             }
         }
+        wraps_ = false;
+        for (int a = 0; a < Dim; ++a) wraps_ = wraps_ || (domain_.periodic[a] && cells_[a] < width);
         if (cellCount() > 200000000)
             throw FatalError("cell list: more than 2e8 cells; particles far outside the domain?");
     }
@@ -179,6 +265,7 @@ private:
     std::array<int, Dim> cells_{};
     Vec<Dim> origin_ = Vec<Dim>::Zero();
     Vec<Dim> size_ = Vec<Dim>::Ones();
+    bool wraps_ = false;  // a periodic axis has fewer cells than the stencil is wide
     std::vector<std::size_t> cellStart_;
     std::vector<std::size_t> cellOf_;
     std::vector<std::size_t> sorted_;

@@ -9,6 +9,8 @@
 //   4. ONE fused neighbour loop in gather form: each real particle sums all listed pair terms
 //      over its neighbours, then adds the per-particle terms. Each particle writes only its own
 //      rates, so OpenMP needs no atomics and results are bit-identical for any thread count.
+//      A boundary particle, which does not move, sums only the density terms (or nothing, when
+//      its density is fixed); W(r) is evaluated only when a term that is on needs it.
 #pragma once
 
 #include "sph/core/Types.hpp"
@@ -74,25 +76,38 @@ public:
         const Real support2 = kernel_.support() * kernel_.support();
         const auto& sorted = cells_.sortedIndex();
         const long nCells = static_cast<long>(cells_.cellCount());
+        const bool wantsW = Terms::needsW && terms_.wantsW();
 
-#pragma omp parallel for schedule(static)
+        // Dynamic chunks of cells: the fluid fills only part of the grid (a dam-break column), so
+        // equal shares of cells are unequal shares of work. Each particle's sum is still made by
+        // one thread in a fixed order, so the result does not depend on the thread count.
+#pragma omp parallel for schedule(dynamic, 32)
         for (long c = 0; c < nCells; ++c)
         {
-            // The neighbour cells are found once per cell, not once per particle.
-            std::array<std::size_t, CellList<Dim>::ipow3()> near;
-            int nNear = 0;
-            cells_.forEachNeighbourCell(c, [&](std::size_t nc) { near[nNear++] = nc; });
+            if (cells_.cellStart(c) == cells_.cellStart(c + 1)) continue;
+            // The neighbour cells are found once per cell, not once per particle, as ranges of
+            // the sorted index (a row of cells is one range).
+            std::array<std::pair<std::size_t, std::size_t>, Cells::stencilSize()> near;
+            const int nNear = cells_.neighbourRanges(c, near);
 
             for (std::size_t k = cells_.cellStart(c); k < cells_.cellStart(c + 1); ++k)
             {
                 const std::size_t i = sorted[k];
                 if (i >= nReal) continue;  // ghosts receive no rates
                 SceneRates r;
+                // A boundary particle does not move: of its rates only d rho/dt is used, and
+                // none at all if its density is fixed (interface particles, seed §4.2).
+                const bool moves = movesParticle(i);
+                if (!moves && !evolvesDensity(i))
+                {
+                    rates_[i] = r;
+                    continue;
+                }
                 terms::PairGeometry<Dim> g;
                 for (int n = 0; n < nNear; ++n)
                 {
-                    const std::size_t end = cells_.cellStart(near[n] + 1);
-                    for (std::size_t kj = cells_.cellStart(near[n]); kj < end; ++kj)
+                    const std::size_t end = near[n].second;
+                    for (std::size_t kj = near[n].first; kj < end; ++kj)
                     {
                         const std::size_t j = sorted[kj];
                         g.rij = domain_.separation(f.x[i], f.x[j]);
@@ -101,11 +116,17 @@ public:
                         if (g.r2 >= support2 || g.r2 == 0.0) continue;
                         g.r = std::sqrt(g.r2);
                         g.gradW = kernel_.gradient(g.rij, g.r);
-                        if constexpr (Terms::needsW) g.W = kernel_.value(g.r);
+                        if (!moves)
+                        {
+                            terms_.densityPair(f, i, j, g, r);
+                            continue;
+                        }
+                        if constexpr (Terms::needsW)
+                            if (wantsW) g.W = kernel_.value(g.r);
                         terms_.pair(f, i, j, g, r);
                     }
                 }
-                terms_.particle(i, r);
+                if (moves) terms_.particle(i, r);
                 rates_[i] = r;
             }
         }
@@ -118,12 +139,16 @@ public:
         CellList<Dim> cl;
         cl.build(particles_.x, particles_.realCount(), domain_, kernel_.support());
         particles_.permuteReal(cl.sortedIndex());
+        // The rates move with their particles: the leapfrog's next kick uses them.
+        if (rates_.size() == particles_.realCount())
+            ParticleSet<Dim>::permuteField(rates_, cl.sortedIndex());
     }
 
     // Integrator interface.
     ParticleSet<Dim>& particles() { return particles_; }
     const ParticleSet<Dim>& particles() const { return particles_; }
     const std::vector<SceneRates>& rates() const { return rates_; }
+    std::vector<SceneRates>& mutableRates() { return rates_; }  // a restart's (Leapfrog)
     // dr/dt: the velocity, plus the XSPH correction where the Model lists it (seed eq. 22).
     Vec<Dim> positionRate(std::size_t i) const
     {
@@ -185,7 +210,10 @@ private:
     Eos eos_;
     Terms terms_;
     Boundary boundary_;
-    CellList<Dim> cells_;
+    // Cells of half the support (CellList's Reach 2): half the distance tests of support-sized
+    // cells are hits instead of a third (issue 6 throughput; benchmarks/README.md).
+    using Cells = CellList<Dim, 1>;
+    Cells cells_;
     std::vector<SceneRates> rates_;
     bool wallSuction_ = false;
     bool interfaceEvolves_ = false;

@@ -29,6 +29,7 @@
 #include "sph/scene/BlowUpGuard.hpp"
 #include "sph/scene/ParticleCheckpoint.hpp"
 #include "sph/scene/TimeStepLimits.hpp"
+#include "sph/integrators/IntegratorNames.hpp"
 
 #include <chrono>
 #include <cmath>
@@ -39,6 +40,8 @@
 #include <optional>
 #include <ostream>
 #include <string>
+#include <type_traits>
+#include <utility>
 
 namespace sph
 {
@@ -79,6 +82,8 @@ public:
 
     Real time() const { return time_; }
     long step() const { return step_; }
+    // The integrator (a Model's IntegratorChoice is told the case's scheme here).
+    Integrator& integrator() { return integrator_; }
     Real lastDeltaT() const { return lastDt_; }
 
     // Continue from this checkpoint when run() starts (instead of writing the initial state).
@@ -194,6 +199,8 @@ public:
         d.checkpointIndex = checkpointIndex_;
         saveParticles(scene_.particles(), d);
         if (saveState) d.state = saveState();
+        if constexpr (hasIntegratorState)
+            for (auto& entry : integrator_.saveState(scene_)) d.state.insert(std::move(entry));
         for (const auto& [t, f] : writer_.written())
         {
             d.writtenTimes.push_back(t);
@@ -203,6 +210,21 @@ public:
     }
 
 private:
+    // An integrator that carries state between steps (the leapfrog's rates) checkpoints it.
+    template <class I, class = void>
+    struct IntegratorHasState : std::false_type {};
+    template <class I>
+    struct IntegratorHasState<I, std::void_t<decltype(std::declval<const I&>().saveState(
+                                     std::declval<const Scene&>()))>> : std::true_type {};
+    static constexpr bool hasIntegratorState = IntegratorHasState<Integrator>::value;
+
+    static bool isIntegratorEntry(const std::string& key)
+    {
+        for (const std::string& scheme : integratorNames<Integrator>())
+            if (key.compare(0, scheme.size() + 1, scheme + ".") == 0) return true;
+        return false;
+    }
+
     static std::string fmtTime(double t)
     {
         char b[32];
@@ -232,14 +254,19 @@ private:
         for (std::size_t k = 0; k < d.writtenFiles.size(); ++k)
             written.emplace_back(d.writtenTimes[k], d.writtenFiles[k]);
         writer_.resume(std::move(written));
+        if constexpr (hasIntegratorState) integrator_.restoreState(scene_, {d.state, d.source});
+        // The integrator's entries ('<scheme>.<field>') are its own; the rest is the scene's.
+        io::StateMap sceneState;
+        for (const auto& entry : d.state)
+            if (!isIntegratorEntry(entry.first)) sceneState.insert(entry);
         if (restoreState)
         {
-            io::CheckpointState state{d.state, d.source};
+            io::CheckpointState state{sceneState, d.source};
             restoreState(state);
         }
-        else if (!d.state.empty())
+        else if (!sceneState.empty())
             throw FatalError(d.source, 0, "", "the checkpoint holds controller state ('" +
-                                                  d.state.begin()->first +
+                                                  sceneState.begin()->first +
                                                   "', ...) that this application does not use");
         lastCheckpointStep_ = step_;
         log_ << "Restarting from " << d.source << ": time " << fmtTime(time_) << ", step "

@@ -24,9 +24,20 @@
 #include <iostream>
 #include <memory>
 #include <string>
+#include <type_traits>
+#include <utility>
 
 namespace sph::setups
 {
+
+namespace detail
+{
+template <class I, class = void>
+struct IsIntegratorChoice : std::false_type {};
+template <class I>
+struct IsIntegratorChoice<I, std::void_t<decltype(std::declval<I&>().select(std::string()))>>
+    : std::true_type {};
+} // namespace detail
 
 struct FluidRunSettings
 {
@@ -36,6 +47,7 @@ struct FluidRunSettings
     long reorderInterval = 100;
     Vec<2> densityBand = Vec<2>(0.5, 1.5);
     bool interfaceDensityEvolves = false;
+    std::string timeIntegration;  // the scheme of system/sphSchemes (checked against the Model)
     FluidProperties fluid;
     // The checkpoint the run continues from (startFrom latestTime, -restart, -restartFrom), or
     // null for a run from t = 0. Read (and verified) before any output is touched.
@@ -58,6 +70,7 @@ struct FluidRunSettings
         const auto& schemes = files.dict("system/sphSchemes");
         s.schemes = &schemes;
         checkModelSchemes<Model>(schemes, program);
+        s.timeIntegration = schemes.get<std::string>("timeIntegration");
         if (schemes.found("smoothingLengthRatio"))
             s.hOverDx = schemes.getInRange("smoothingLengthRatio", 1.0, 3.0);
         if (schemes.found("reorderInterval"))
@@ -116,6 +129,12 @@ void runFluidScene(Scene& scene, const FluidRunSettings& settings, io::CaseFiles
     guard.setDomain(scene.domain());
     TimeLoop<Scene, typename Model::Integrator> loop(scene, settings.control, limits, guard,
                                                      writer, files.dir(), std::cout);
+    if constexpr (detail::IsIntegratorChoice<typename Model::Integrator>::value)
+    {
+        loop.integrator().select(settings.timeIntegration);
+        std::printf("Time integration: %s (%d force evaluation(s) per step)\n",
+                    settings.timeIntegration.c_str(), loop.integrator().forceEvaluationsPerStep());
+    }
     if (settings.start) loop.resumeFrom(*settings.start);
     loop.afterStep = [&](Real t, long step, Real dt) {
         monitor.write(scene.particles(), t, step, dt);

@@ -69,7 +69,7 @@ int runChannelFlow(int argc, char** argv, const std::string& program, ChannelDri
         TimeStepLimits limits{h, fluid.c0, fluid.nu, channel.bodyForce.norm()};
         std::printf("Model   : kernel %s, terms (%s), walls %s, integrator %s\n",
                     Model::Kernel::name, Model::Terms::names().c_str(), Model::Boundary::name,
-                    Model::Integrator::name);
+                    integratorName<typename Model::Integrator>().c_str());
         std::printf("Channel : width %g m, length %g m, dx %g m (%d x %d = %zu particles), "
                     "h = %g dx\n",
                     channel.width, channel.length, channel.dx, channel.layersAlong,

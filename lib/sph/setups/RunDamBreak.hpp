@@ -65,7 +65,7 @@ int runDamBreak(int argc, char** argv, const std::string& program, const std::st
         TimeStepLimits limits{h, fluid.c0, fluid.nu, g};
         std::printf("Model   : kernel %s, terms (%s), walls %s, integrator %s\n",
                     Model::Kernel::name, Model::Terms::names().c_str(), Model::Boundary::name,
-                    Model::Integrator::name);
+                    integratorName<typename Model::Integrator>().c_str());
         std::printf("Tank    : column %g x %g m in a tank %g x %g m, dx %g m, h = %g dx; "
                     "%zu fluid + %zu boundary particles (%d wall layers)\n",
                     tank.columnWidth, tank.columnHeight, tank.tankLength, tank.tankHeight, dx,

@@ -151,7 +151,7 @@ int runPeriodicHill(int argc, char** argv, const std::string& program, const std
         TimeStepLimits limits{h, fluid.c0, fluid.nu, 0.0};
         std::printf("Model   : kernel %s, terms (%s), walls %s, integrator %s\n",
                     Model::Kernel::name, Model::Terms::names().c_str(), Model::Boundary::name,
-                    Model::Integrator::name);
+                    integratorName<typename Model::Integrator>().c_str());
         std::printf("Hills   : h %g m, period 9h, top wall 3.035h, dx = h/%d, h_sph = %g dx; "
                     "%zu fluid + %zu boundary particles (%d wall layers); fluid area %.6g h^2\n",
                     hill.hillHeight, hill.resolution, settings.hOverDx, nFluid,

@@ -17,7 +17,13 @@
 // blew the run up at t = 0.019 s; fluid pairs only, the near-wall rows stay as without the term
 // (validation/damBreak/README.md). Walls keep the fluid out through the pressure term.
 //
+// A scene whose walls are always wetted and whose pressure dips below zero along them (the
+// periodic hill's crest, p0 = 0) may keep the term in wall pairs, 'boundaryPairs on': there it
+// is the repulsion that holds the fluid off the wall where the pressure cannot (without it the
+// hill's fluid particles crossed the crest's wall within 1-3 flow times at h/10, h/15, h/20).
+//
 // Usage (system/sphSchemes):  artificialStress { xi 0.3; n 4; }    // or: off
+//                             artificialStress { xi 0.3; n 4; boundaryPairs on; } // default off
 #pragma once
 
 #include "sph/terms/FieldView.hpp"
@@ -36,8 +42,8 @@ public:
     static constexpr bool needsW = true;
 
     // 'kernelAtSpacing' = W(dx0, h).
-    ArtificialStress(Real xi, int n, Real kernelAtSpacing)
-        : xi_(xi), n_(n), invW0_(1.0 / kernelAtSpacing)
+    ArtificialStress(Real xi, int n, Real kernelAtSpacing, bool boundaryPairs = false)
+        : xi_(xi), n_(n), invW0_(1.0 / kernelAtSpacing), boundaryPairs_(boundaryPairs)
     {
     }
 
@@ -47,19 +53,25 @@ public:
     {
         Real xi = 0;
         int n = 4;
-        readArtificialStressEntry(c.schemes, xi, n);
-        return ArtificialStress(xi, n, c.kernelAtSpacing);
+        bool boundaryPairs = false;
+        readArtificialStressEntry(c.schemes, xi, n, &boundaryPairs);
+        return ArtificialStress(xi, n, c.kernelAtSpacing, boundaryPairs);
     }
 
     // The entry 'artificialStress { xi 0.3; n 4; }' (or 'off': xi = 0) of system/sphSchemes,
-    // shared with the solid's artificial stress (SolidArtificialStress).
-    static void readArtificialStressEntry(const io::Dictionary* schemes, Real& xi, int& n)
+    // shared with the solid's artificial stress (SolidArtificialStress, which has no
+    // 'boundaryPairs': it passes null).
+    static void readArtificialStressEntry(const io::Dictionary* schemes, Real& xi, int& n,
+                                          bool* boundaryPairs = nullptr)
     {
         if (!schemes || !schemes->found("artificialStress")) return;
         if (schemes->isDict("artificialStress"))
         {
             const auto& d = schemes->subDict("artificialStress");
-            d.allowKeys({"xi", "n"});
+            if (boundaryPairs) d.allowKeys({"xi", "n", "boundaryPairs"});
+            else d.allowKeys({"xi", "n"});
+            if (boundaryPairs && d.found("boundaryPairs"))
+                *boundaryPairs = d.getWord("boundaryPairs", {"on", "off"}) == "on";
             xi = d.found("xi") ? d.getInRange("xi", 0.0, 10.0) : 0.3;
             if (d.found("n"))
             {
@@ -79,7 +91,8 @@ public:
               Rates<Dim>& rates) const
     {
         if (xi_ == 0.0) return;
-        if (isBoundaryParticle(f.type[i]) || isBoundaryParticle(f.type[j])) return;  // see top
+        if (!boundaryPairs_ && (isBoundaryParticle(f.type[i]) || isBoundaryParticle(f.type[j])))
+            return;  // see top
         const Real Rij = factor(f.p[i], f.rho[i]) + factor(f.p[j], f.rho[j]);
         if (Rij == 0.0) return;
         const Real phi = g.W * invW0_;
@@ -102,6 +115,7 @@ private:
     Real xi_;
     int n_;
     Real invW0_;
+    bool boundaryPairs_;
 };
 
 } // namespace sph::terms

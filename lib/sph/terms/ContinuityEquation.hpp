@@ -15,6 +15,7 @@ class ContinuityEquation
 public:
     static constexpr const char* name = "continuity";
     static constexpr bool needsW = false;
+    static constexpr bool changesDensity = true;
 
     template <int Dim>
     static ContinuityEquation fromCase(const TermContext<Dim>&) { return {}; }

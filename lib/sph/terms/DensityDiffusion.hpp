@@ -23,6 +23,7 @@ class DensityDiffusion
 public:
     static constexpr const char* name = "densityDiffusion";
     static constexpr bool needsW = false;
+    static constexpr bool changesDensity = true;
 
     DensityDiffusion(Real delta, Real h, Real c0) : coeff_(2.0 * delta * h * c0), eta2_(0.01 * h * h) {}
 

@@ -8,7 +8,9 @@
 //   void finish(const Fields&, i, Rates&) const; // once per particle after all pair sums,
 //                                                // with the fields (e.g. the Jaumann stress rate
 //                                                // from the summed velocity gradient)
-// and declares 'static constexpr bool needsW' if it has pair(). The field view may be a
+// and declares 'static constexpr bool needsW' if it has pair(); a pair term that changes only
+// the density declares 'static constexpr bool changesDensity = true' (a particle that does not
+// move gets only those). The field view may be a
 // scene's extension of FieldView (SolidFieldView adds the stress tensors), the rates an
 // extension of Rates; a term takes the most general types it needs.
 #pragma once
@@ -51,6 +53,26 @@ constexpr bool needsW()
     if constexpr (HasPair<T>::value) return T::needsW;
     else return false;
 }
+
+template <class T, class = void>
+struct HasActive : std::false_type {};
+template <class T>
+struct HasActive<T, std::void_t<decltype(std::declval<const T&>().active())>> : std::true_type {};
+
+// A term that needs W(r) and is switched on in this case (a term without active() always is).
+template <class T>
+bool wantsW(const T& term)
+{
+    if constexpr (!needsW<T>()) return false;
+    else if constexpr (HasActive<T>::value) return term.active();
+    else return true;
+}
+
+template <class T, class = void>
+struct ChangesDensity : std::false_type {};
+template <class T>
+struct ChangesDensity<T, std::void_t<decltype(T::changesDensity)>>
+    : std::bool_constant<T::changesDensity> {};
 } // namespace detail
 
 template <class... Terms>
@@ -80,6 +102,27 @@ public:
                 (pairOne(term, f, i, j, g, rates), ...);
             },
             terms_);
+    }
+
+    // Only the terms that change the density (static constexpr bool changesDensity = true):
+    // all a particle that does not move needs (a wall layer evolving its density).
+    template <class F, int Dim, class R>
+    void densityPair(const F& f, std::size_t i, std::size_t j, const PairGeometry<Dim>& g,
+                     R& rates) const
+    {
+        std::apply(
+            [&](const auto&... term) {
+                (densityPairOne(term, f, i, j, g, rates), ...);
+            },
+            terms_);
+    }
+
+    // Whether some listed term needs W(r) in this case: with XSPH and artificial stress both off
+    // the loop skips the kernel value.
+    bool wantsW() const
+    {
+        return std::apply([](const auto&... term) { return (detail::wantsW(term) || ... || false); },
+                          terms_);
     }
 
     template <class R>
@@ -114,6 +157,13 @@ private:
                         const PairGeometry<Dim>& g, R& rates)
     {
         if constexpr (detail::HasPair<T>::value) term.pair(f, i, j, g, rates);
+    }
+
+    template <class T, class F, int Dim, class R>
+    static void densityPairOne(const T& term, const F& f, std::size_t i, std::size_t j,
+                               const PairGeometry<Dim>& g, R& rates)
+    {
+        if constexpr (detail::ChangesDensity<T>::value) term.pair(f, i, j, g, rates);
     }
 
     template <class T, class R>

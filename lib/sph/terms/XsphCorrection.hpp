@@ -43,6 +43,7 @@ public:
     }
 
     Real epsilon() const { return epsilon_; }
+    bool active() const { return epsilon_ > 0; }
 
 private:
     Real epsilon_;

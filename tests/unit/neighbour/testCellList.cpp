@@ -37,6 +37,30 @@ PairSet fromCells(const std::vector<Vec<2>>& x, const Domain<2>& d, double cut, 
     return s;
 }
 
+// The same through the neighbour loop's path: CellList<2, Reach>::neighbourRanges (rows of
+// cells merged into ranges of the sorted index, the scenes' loop).
+template <int Reach>
+PairSet fromRanges(const std::vector<Vec<2>>& x, const Domain<2>& d, double cut, std::size_t& dup)
+{
+    CellList<2, Reach> cl;
+    cl.build(x, x.size(), d, cut);
+    PairSet s;
+    dup = 0;
+    std::array<std::pair<std::size_t, std::size_t>, CellList<2, Reach>::stencilSize()> ranges;
+    for (std::size_t i = 0; i < x.size(); ++i)
+    {
+        const int n = cl.neighbourRanges(cl.cellOf(i), ranges);
+        for (int r = 0; r < n; ++r)
+            for (std::size_t k = ranges[r].first; k < ranges[r].second; ++k)
+            {
+                const std::size_t j = cl.sortedIndex()[k];
+                if (i != j && d.separation(x[i], x[j]).norm() < cut)
+                    if (!s.insert({i, j}).second) ++dup;
+            }
+    }
+    return s;
+}
+
 std::vector<Vec<2>> randomCloud(std::size_t n, const Domain<2>& d, unsigned seed)
 {
     std::mt19937 gen(seed);
@@ -112,4 +136,31 @@ BOOST_AUTO_TEST_CASE(nonFinitePositionIsAnError)
     std::vector<Vec<2>> x{Vec<2>(0.1, 0.1), Vec<2>(0.2, std::nan(""))};
     CellList<2> cl;
     BOOST_CHECK_THROW(cl.build(x, x.size(), d, 0.1), sph::FatalError);
+}
+
+// Reach 1 and 2, every kind of axis: non-periodic, periodic with room (the stencil wraps at
+// the seam: two ranges a row), periodic narrower than the stencil (duplicates removed).
+BOOST_AUTO_TEST_CASE(neighbourRangesMatchBruteForce)
+{
+    struct Case { Vec<2> hi; std::array<bool, 2> periodic; double cut; };
+    const Case cases[] = {{Vec<2>(1.0, 0.6), {false, false}, 0.07},
+                          {Vec<2>(1.0, 0.5), {true, false}, 0.09},
+                          {Vec<2>(0.8, 0.7), {true, true}, 0.08},
+                          {Vec<2>(0.25, 1.0), {true, true}, 0.1},   // 2 (reach 1) / 5 cells along x
+                          {Vec<2>(0.18, 0.5), {true, false}, 0.1}}; // 1 / 3 cells along x
+    unsigned seed = 10;
+    for (const auto& c : cases)
+    {
+        Domain<2> d;
+        d.upper = c.hi;
+        d.periodic = c.periodic;
+        const auto x = randomCloud(600, d, seed++);
+        const auto exact = bruteForce(x, d, c.cut);
+        std::size_t dup1 = 0, dup2 = 0;
+        BOOST_TEST((fromRanges<1>(x, d, c.cut, dup1) == exact));
+        BOOST_TEST((fromRanges<2>(x, d, c.cut, dup2) == exact));
+        BOOST_TEST(dup1 == 0u);
+        BOOST_TEST(dup2 == 0u);
+        BOOST_TEST(exact.size() > 100u);
+    }
 }
