@@ -71,18 +71,23 @@ endforeach()
 # a truncated checkpoint is refused and the previous one restarts.
 # The dam break runs at a/25 to t = 0.04 s, long enough for particles to change cells between
 # re-sorts (a restart that re-sorted at other steps than the uninterrupted run would differ).
+# The solids run coarse: the rings at dx = 2 mm (in contact throughout); a plate of half the
+# length at H/dx = 4 (period 0.09 s), restarted after the tip's first zero crossing and
+# stopping early once the period is measured (the monitor's crossings must survive the restart).
+# The case edits (run in both copies), by tutorial:
+set(restartEdit_damBreak "sph_set constant/damBreakProperties dx 2.286e-3 && sph_set constant/damBreakProperties tankHeight 0.17145")
+set(restartEdit_periodicHill "sph_set constant/periodicHillProperties resolution 10")
+set(restartEdit_ringCollision "sph_set constant/ringProperties dx 0.002")
+set(restartEdit_oscillatingPlate "sph_set constant/plateProperties dx 0.005 && sph_set constant/plateProperties length 0.1")
 foreach(entry couette:0.2:restart poiseuille:0.2:latestTime damBreak:0.04:restartFrom
-              periodicHill:0.4:restart)
+              periodicHill:0.4:restart ringCollision:1e-4:restart oscillatingPlate:0.1:restartFrom)
     string(REPLACE ":" ";" parts ${entry})
     list(GET parts 0 tutorial)
     list(GET parts 1 restartEnd)
     list(GET parts 2 restartMode)
     set(edit true)
-    if(tutorial STREQUAL damBreak)
-        set(edit "sph_set constant/damBreakProperties dx 2.286e-3 && sph_set constant/damBreakProperties tankHeight 0.17145")
-    endif()
-    if(tutorial STREQUAL periodicHill)
-        set(edit "sph_set constant/periodicHillProperties resolution 10")
+    if(DEFINED restartEdit_${tutorial})
+        set(edit "${restartEdit_${tutorial}}")
     endif()
     add_test(NAME restartExact_${tutorial}
              COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/regression/restartExact.sh ${CMAKE_BINARY_DIR}/bin

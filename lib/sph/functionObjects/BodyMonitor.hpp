@@ -111,25 +111,31 @@ public:
 class BodyMonitor
 {
 public:
+    // resumeAfter >= 0: a restart after the row of that time (later rows are dropped, see
+    // CsvWriter).
     BodyMonitor(const std::filesystem::path& caseDir, int nBodies, Real linkDistance,
-                Real contactRange)
-        : csv_(caseDir / "postProcessing" / "bodies.csv", columns(nBodies)), nBodies_(nBodies),
+                Real contactRange, double resumeAfter = -1.0)
+        : csv_(caseDir / "postProcessing" / "bodies.csv", columns(nBodies), resumeAfter),
+          nBodies_(nBodies),
           link_(linkDistance), contact_(contactRange)
     {
     }
 
-    // Returns the measured state (for the log and for gates).
+    // The state of the bodies now (lastGap() follows), without a row.
+    std::vector<BodyState> measure(const ParticleSet<2>& ps, const std::vector<int>& body)
+    {
+        return BodyClusters::measure(ps, body, nBodies_, link_, contact_, lastGap_);
+    }
+    // The row of this time; returns the measured state (for the log and for gates).
     std::vector<BodyState> write(const ParticleSet<2>& ps, const std::vector<int>& body, Real time)
     {
-        Real gap = 0;
-        const auto s = BodyClusters::measure(ps, body, nBodies_, link_, contact_, gap);
+        const auto s = measure(ps, body);
         std::vector<double> row{time};
         for (const auto& b : s)
             row.insert(row.end(), {b.centre[0], b.centre[1], b.velocity[0], b.velocity[1],
                                    double(b.clusters), b.largestShare});
-        row.push_back(gap);
+        row.push_back(lastGap_);
         csv_.row(row);
-        lastGap_ = gap;
         return s;
     }
     Real lastGap() const { return lastGap_; }

@@ -61,12 +61,15 @@ struct SolidEnergy
 class SolidEnergyMonitor
 {
 public:
-    SolidEnergyMonitor(const std::filesystem::path& caseDir, Real shearModulus)
+    // resumeAfter >= 0: a restart at that time (the file's later rows are dropped, see CsvWriter).
+    SolidEnergyMonitor(const std::filesystem::path& caseDir, Real shearModulus,
+                       double resumeAfter = -1.0)
         : csv_(caseDir / "postProcessing" / "solidEnergy.csv",
                {"time", "step", "deltaT", "mass", "kineticEnergy", "volumetricEnergy",
                 "shearEnergy", "elasticEnergy", "totalEnergy", "momentumX", "momentumY",
                 "angularMomentum", "maxSpeed", "rhoMin", "rhoMax", "pMin", "pMax",
-                "maxVonMises"}),
+                "maxVonMises"},
+               resumeAfter),
           mu_(shearModulus)
     {
     }

@@ -259,6 +259,20 @@ const std::vector<double>& CheckpointState::get(const std::string& key, std::siz
     return it->second;
 }
 
+void CheckpointState::unpackScalars(const std::string& key, const std::vector<double*>& into) const
+{
+    const auto& v = get(key, into.size());
+    std::size_t k = 0;
+    for (double* x : into) *x = v[k++];
+}
+
+std::vector<double> packScalars(const std::vector<double*>& from)
+{
+    std::vector<double> v;
+    for (const double* x : from) v.push_back(*x);
+    return v;
+}
+
 const std::vector<double>& CheckpointData::doubleField(const std::string& name, int components) const
 {
     auto it = doubles.find(name);

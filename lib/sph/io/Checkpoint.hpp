@@ -46,7 +46,15 @@ struct CheckpointState
     // The array 'key'; with expectedSize > 0 it must have exactly that many values. Missing key
     // or wrong size -> FatalError naming the checkpoint file and the key.
     const std::vector<double>& get(const std::string& key, std::size_t expectedSize = 0) const;
+    // The scalars of one entry written with packScalars, back into the same variables in the
+    // same order (FatalError as get() if absent or of another count).
+    void unpackScalars(const std::string& key, const std::vector<double*>& into) const;
 };
+
+// A scene's running scalars (a monitor's extremes, counters) as one state entry:
+//   loop.saveState = [&] { return io::StateMap{{"monitor", io::packScalars({&a, &b})}}; };
+//   loop.restoreState = [&](const io::CheckpointState& c) { c.unpackScalars("monitor", {&a, &b}); };
+std::vector<double> packScalars(const std::vector<double*>& from);
 
 struct CheckpointData
 {

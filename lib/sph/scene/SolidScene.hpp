@@ -4,7 +4,8 @@
 //
 // State per particle: x, v, rho (ParticleSet) and the deviatoric stress S (here; integrated by
 // the predictor-corrector like x, v, rho), plus the body each particle belongs to (ring 0 or 1),
-// which only the monitors use: the physics treats all particles as one continuum.
+// which only the monitors use: the physics treats all particles as one continuum. Both go into
+// checkpoints (saveState/restoreState, TimeLoop's hooks) in the particle order of the moment.
 //
 // One evaluation of the rates (computeRates) is, in order:
 //   1. per particle: p from rho (eq. 12), sigma = -p I + S (eq. 10), sigma / rho^2 (eq. 9) and,
@@ -19,6 +20,7 @@
 #pragma once
 
 #include "sph/core/Types.hpp"
+#include "sph/io/Checkpoint.hpp"
 #include "sph/neighbour/CellList.hpp"
 #include "sph/neighbour/Domain.hpp"
 #include "sph/particles/ParticleSet.hpp"
@@ -131,6 +133,30 @@ public:
         particles_.permuteReal(order);
         ParticleSet<Dim>::permuteField(S_, order);
         ParticleSet<Dim>::permuteField(body_, order);
+    }
+
+    // The per-particle state outside the ParticleSet, for checkpoints: S (Dim x Dim per
+    // particle, row by row) and the body labels. B^{-1}, sigma / rho^2 and R are recomputed
+    // from x, rho and S at every evaluation and are not stored.
+    io::StateMap saveState() const
+    {
+        std::vector<double> S(S_.size() * Dim * Dim), body(body_.begin(), body_.end());
+        for (std::size_t i = 0; i < S_.size(); ++i)
+            for (int a = 0; a < Dim; ++a)
+                for (int b = 0; b < Dim; ++b) S[(i * Dim + a) * Dim + b] = S_[i](a, b);
+        return {{"deviatoricStress", std::move(S)}, {"body", std::move(body)}};
+    }
+    // After the particles were restored (same count): their S and body labels.
+    void restoreState(const io::CheckpointState& c)
+    {
+        const std::size_t n = particles_.realCount();
+        const auto& S = c.get("deviatoricStress", n * Dim * Dim);
+        const auto& body = c.get("body", n);
+        S_.resize(n);
+        for (std::size_t i = 0; i < n; ++i)
+            for (int a = 0; a < Dim; ++a)
+                for (int b = 0; b < Dim; ++b) S_[i](a, b) = S[(i * Dim + a) * Dim + b];
+        body_.assign(body.begin(), body.end());
     }
 
     // Integrator interface.

@@ -1,71 +1,39 @@
-// FluidRunSettings: what every fluid application reads the same way: system/controlDict,
-// system/sphSchemes (checked against the Model; smoothingLengthRatio, reorderInterval,
-// densityBand) and the fluid's properties.
+// FluidRunSettings: what every fluid application reads the same way: RunSettings (system/
+// controlDict, the common entries of system/sphSchemes, the starting checkpoint), the wall
+// treatment's interfaceDensity and the fluid's properties.
 //
-// Usage (system/sphSchemes, besides the scheme words):
-//   smoothingLengthRatio 1.3;      // h / dx, [1, 3]
-//   reorderInterval      100;      // steps between re-sorting particles by cell
-//   densityBand          (0.5 1.5);// blow-up guard: allowed rho / rho0
+// Usage (system/sphSchemes, besides RunSettings' entries and the scheme words):
 //   interfaceDensity     fixed;    // boundary particles only: fixed (seed §4.2) | evolving
 #pragma once
 
-#include "sph/io/ArgList.hpp"
-#include "sph/io/CaseFiles.hpp"
-#include "sph/io/Checkpoint.hpp"
-#include "sph/io/RunControl.hpp"
-#include "sph/scene/ModelCheck.hpp"
 #include "sph/functionObjects/FluidMonitor.hpp"
 #include "sph/io/VtpWriter.hpp"
 #include "sph/scene/TimeLoop.hpp"
 #include "sph/setups/FluidProperties.hpp"
+#include "sph/setups/RunSettings.hpp"
 
 #include <cstdio>
 #include <functional>
 #include <iostream>
-#include <memory>
 #include <string>
 
 namespace sph::setups
 {
 
-struct FluidRunSettings
+struct FluidRunSettings : RunSettings
 {
-    io::RunControl control;
-    const io::Dictionary* schemes = nullptr;
-    Real hOverDx = 1.3;
-    long reorderInterval = 100;
-    Vec<2> densityBand = Vec<2>(0.5, 1.5);
     bool interfaceDensityEvolves = false;
     FluidProperties fluid;
-    // The checkpoint the run continues from (startFrom latestTime, -restart, -restartFrom), or
-    // null for a run from t = 0. Read (and verified) before any output is touched.
-    std::shared_ptr<const io::CheckpointData> start;
 
-    // The restart time for monitors (CsvWriter's resumeAfter): -1 for a fresh run.
-    double resumeAfter() const { return start ? start->time : -1.0; }
-
+    // 'args': the command line of an application that can continue from a checkpoint (null:
+    // restarts are refused).
     template <class Model>
     static FluidRunSettings read(io::CaseFiles& files, const std::string& program,
                                  bool nuElsewhere = false, const io::ArgList* args = nullptr)
     {
         FluidRunSettings s;
-        s.control = io::RunControl::read(files.dict("system/controlDict"), program);
-        if (args)
-        {
-            s.control.restartRequired = args->restart();
-            s.control.restartFile = args->restartFile();
-        }
-        const auto& schemes = files.dict("system/sphSchemes");
-        s.schemes = &schemes;
-        checkModelSchemes<Model>(schemes, program);
-        if (schemes.found("smoothingLengthRatio"))
-            s.hOverDx = schemes.getInRange("smoothingLengthRatio", 1.0, 3.0);
-        if (schemes.found("reorderInterval"))
-            s.reorderInterval = static_cast<long>(schemes.getInRange("reorderInterval", 1, 1e9));
-        s.densityBand = schemes.getOrDefault<Vec<2>>("densityBand", s.densityBand);
-        if (!(s.densityBand[0] > 0 && s.densityBand[0] < 1 && s.densityBand[1] > 1))
-            schemes.fatal("densityBand", "densityBand (low high) is relative to rho0 and needs "
-                                         "0 < low < 1 < high");
+        s.readCommon<Model>(files, program, args);
+        const auto& schemes = *s.schemes;
         if (schemes.found("interfaceDensity"))
         {
             if (std::string(Model::Boundary::name) != "boundaryParticles")
@@ -76,20 +44,7 @@ struct FluidRunSettings
                 schemes.getWord("interfaceDensity", {"fixed", "evolving"}) == "evolving";
         }
         s.fluid = FluidProperties::read(files, nuElsewhere);
-        // An application opts in to restarts by passing its command line (and, if it has state
-        // of its own, runFluidScene's saveState/restoreState); one that does not refuses them
-        // rather than continue without its controller state.
-        if (!args && s.control.startFrom == io::RunControl::StartFrom::LatestTime)
-            files.dict("system/controlDict")
-                .fatal("startFrom", program + " cannot continue from a checkpoint yet: use "
-                                              "'startFrom startTime;'");
-        if (!args && io::ArgList::restartOptionGiven())
-            throw FatalError(program + " cannot continue from a checkpoint yet (-restart, "
-                                       "-restartFrom)");
-        if (auto cp = io::startingCheckpoint(files.dir(), s.control))
-            s.start = std::make_shared<const io::CheckpointData>(std::move(*cp));
-        else if (s.control.startFrom == io::RunControl::StartFrom::LatestTime)
-            std::printf("startFrom latestTime: no checkpoint yet, starting at time 0\n");
+        s.readStart(files, program, args);
         return s;
     }
 };

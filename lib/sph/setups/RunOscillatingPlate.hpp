@@ -34,7 +34,7 @@ int runOscillatingPlate(int argc, char** argv, const std::string& program,
 {
     return runApplication(argc, argv, program, description, [&](const io::ArgList& args) {
         io::CaseFiles files(args.caseDir());
-        const auto settings = SolidRunSettings::read<Model>(files, program);
+        const auto settings = SolidRunSettings::read<Model>(files, program, &args);
         const auto& mat = settings.material;
         const Real dxCase = files.dict("constant/plateProperties").getPositive("dx");
         const Real h = settings.hOverDx * dxCase;
@@ -73,7 +73,8 @@ int runOscillatingPlate(int argc, char** argv, const std::string& program,
                         "may not be measured\n", settings.control.endTime);
 
         io::CsvWriter tipCsv(files.dir() / "postProcessing" / "plateTip.csv",
-                             {"time", "tipDisplacement", "tipVelocity", "tipX"});
+                             {"time", "tipDisplacement", "tipVelocity", "tipX"},
+                             settings.resumeAfter());
         const auto tip = [&]() {
             const auto& ps = scene.particles();
             Real y = 0, vy = 0, x = 0;
@@ -104,11 +105,19 @@ int runOscillatingPlate(int argc, char** argv, const std::string& program,
             lastT = t;
             lastY = s[0];
         };
-        runSolidScene<Model>(scene, settings, files, limits, "body", monitor, [&]() -> std::string {
-            if (tFull > 0 && lastT >= tFull + 0.1 * Ttheory)
-                return "one full period measured (tip back through y = 0 upwards)";
-            return {};
-        });
+        // The crossings found so far and the running figures go into every checkpoint.
+        const auto running = [&] {
+            return std::vector<Real*>{&lastT, &lastY, &tHalf, &tFull, &amplitude, &E0, &Eend};
+        };
+        runSolidScene<Model>(
+            scene, settings, files, limits, "body", monitor,
+            [&]() -> std::string {
+                if (tFull > 0 && lastT >= tFull + 0.1 * Ttheory)
+                    return "one full period measured (tip back through y = 0 upwards)";
+                return {};
+            },
+            [&] { return io::StateMap{{"plateMonitor", io::packScalars(running())}}; },
+            [&](const io::CheckpointState& c) { c.unpackScalars("plateMonitor", running()); });
 
         const Real err = tFull > 0 ? tFull / Ttheory - 1.0 : NAN;
         std::printf("\nPlate summary (postProcessing/plateSummary.csv):\n"

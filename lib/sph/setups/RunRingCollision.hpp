@@ -36,7 +36,7 @@ int runRingCollision(int argc, char** argv, const std::string& program,
 {
     return runApplication(argc, argv, program, description, [&](const io::ArgList& args) {
         io::CaseFiles files(args.caseDir());
-        const auto settings = SolidRunSettings::read<Model>(files, program);
+        const auto settings = SolidRunSettings::read<Model>(files, program, &args);
         const auto& mat = settings.material;
         const auto rings = RingsParameters::read(files.dict("constant/ringProperties"));
         const Real dx = rings.dx, h = settings.hOverDx * dx;
@@ -78,54 +78,61 @@ int runRingCollision(int argc, char** argv, const std::string& program,
                     settings.control.safetyFactor);
 
         const Real contact = kernel.support();
-        functionObjects::BodyMonitor bodies(files.dir(), 2, 1.5 * dx, contact);
-        Real E0 = 0, drift = 0, momentumErr = 0, angularErr = 0;
-        Real contactStart = -1, contactEnd = -1;
-        bool contactSeen = false;
-        int maxClusters[2] = {0, 0};
-        Real minLargest[2] = {1, 1};
+        // The summary's running figures and the time of the last bodies.csv row go into every
+        // checkpoint, so that a restarted run sums up the whole run. On a restart bodies.csv
+        // continues after its last regular row (an interrupted run's final sample is dropped).
+        Real E0 = 0, drift = 0, momentumErr = 0, angularErr = 0, Eend = 0;
+        Real contactStart = -1, contactEnd = -1;  // contactStart >= 0: contact seen
+        Real maxClusters[2] = {0, 0}, minLargest[2] = {1, 1}, lastSample = -1;
+        const auto running = [&] {
+            return std::vector<Real*>{&E0, &drift, &momentumErr, &angularErr, &Eend,
+                                      &contactStart, &contactEnd, &maxClusters[0], &maxClusters[1],
+                                      &minLargest[0], &minLargest[1], &lastSample};
+        };
+        functionObjects::BodyMonitor bodies(
+            files.dir(), 2, 1.5 * dx, contact,
+            settings.start ? settings.startState().get("ringMonitor", running().size()).back() : -1.0);
         std::vector<functionObjects::BodyState> last;
+        const auto worst = [&] {
+            for (int b = 0; b < 2; ++b)
+            {
+                maxClusters[b] = std::max(maxClusters[b], Real(last[b].clusters));
+                minLargest[b] = std::min(minLargest[b], last[b].largestShare);
+            }
+        };
         const Real p0 = ringMass * speed, L0 = p0 * rings.outerRadius;
         auto monitor = [&](Real t, long step, const functionObjects::SolidEnergy& e) {
             if (step == 0) E0 = e.total();
+            Eend = e.total();
             momentumErr = std::max(momentumErr, e.momentum.norm() / p0);
             angularErr = std::max(angularErr, std::abs(e.angularMomentum) / L0);
             if (step % 10 != 0) return;
             last = bodies.write(scene.particles(), scene.body(), t);
-            const bool inContact = bodies.lastGap() < contact;
-            if (inContact)
+            lastSample = t;
+            if (bodies.lastGap() < contact)
             {
-                if (!contactSeen) contactStart = t;
-                contactSeen = true;
+                if (contactStart < 0) contactStart = t;
                 contactEnd = t;
             }
-            if (!contactSeen) drift = std::max(drift, std::abs(e.total() - E0) / E0);
-            for (int b = 0; b < 2; ++b)
-            {
-                maxClusters[b] = std::max(maxClusters[b], last[b].clusters);
-                minLargest[b] = std::min(minLargest[b], last[b].largestShare);
-            }
+            if (contactStart < 0) drift = std::max(drift, std::abs(e.total() - E0) / E0);
+            worst();
         };
-        Real Eend = 0;
-        runSolidScene<Model>(scene, settings, files, limits, "ringId",
-                             [&](Real t, long step, const functionObjects::SolidEnergy& e) {
-                                 monitor(t, step, e);
-                                 Eend = e.total();
-                             });
-        // The final state is always sampled.
-        last = bodies.write(scene.particles(), scene.body(), settings.control.endTime);
-        for (int b = 0; b < 2; ++b)
-        {
-            maxClusters[b] = std::max(maxClusters[b], last[b].clusters);
-            minLargest[b] = std::min(minLargest[b], last[b].largestShare);
-        }
+        runSolidScene<Model>(
+            scene, settings, files, limits, "ringId", monitor, {},
+            [&] { return io::StateMap{{"ringMonitor", io::packScalars(running())}}; },
+            [&](const io::CheckpointState& c) { c.unpackScalars("ringMonitor", running()); });
+        // The final state is always sampled (a row unless the last step was).
+        const Real tEnd = settings.control.endTime;
+        last = lastSample < tEnd ? bodies.write(scene.particles(), scene.body(), tEnd)
+                                 : bodies.measure(scene.particles(), scene.body());
+        worst();
         const std::vector<std::pair<const char*, double>> figures{
             {"energyDriftBeforeContact", drift},
             {"energyLoss", 1.0 - Eend / E0},
             {"momentumError", momentumErr},
             {"angularMomentumError", angularErr},
-            {"maxClusters0", double(maxClusters[0])},
-            {"maxClusters1", double(maxClusters[1])},
+            {"maxClusters0", maxClusters[0]},
+            {"maxClusters1", maxClusters[1]},
             {"minLargest0", minLargest[0]},
             {"minLargest1", minLargest[1]},
             {"contactStart", contactStart},

@@ -1,20 +1,13 @@
-// SolidRunSettings: what every elastic-solid application reads the same way: system/controlDict,
-// system/sphSchemes (checked against the Model; smoothingLengthRatio, reorderInterval,
-// densityBand and each term's own entries) and the material, constant/solidProperties
-// (solid/ElasticMaterial). runSolidScene: the run tail the solid applications share.
-//
-// Usage (system/sphSchemes, besides the scheme words and the terms' entries):
-//   smoothingLengthRatio 1.3;       // h / dx, [1, 3]
-//   reorderInterval      100;       // steps between re-sorting particles by cell
-//   densityBand          (0.5 1.5); // blow-up guard: allowed rho / rho0
+// SolidRunSettings: what every elastic-solid application reads the same way: RunSettings
+// (system/controlDict, the common entries of system/sphSchemes, the starting checkpoint) and
+// the material, constant/solidProperties (solid/ElasticMaterial). runSolidScene: the run tail
+// the solid applications share.
 #pragma once
 
 #include "sph/functionObjects/SolidEnergyMonitor.hpp"
-#include "sph/io/CaseFiles.hpp"
-#include "sph/io/RunControl.hpp"
 #include "sph/io/VtpWriter.hpp"
-#include "sph/scene/ModelCheck.hpp"
 #include "sph/scene/TimeLoop.hpp"
+#include "sph/setups/RunSettings.hpp"
 #include "sph/solid/ElasticMaterial.hpp"
 #include "sph/terms/ArtificialViscosity.hpp"
 
@@ -27,32 +20,20 @@
 namespace sph::setups
 {
 
-struct SolidRunSettings
+struct SolidRunSettings : RunSettings
 {
-    io::RunControl control;
-    const io::Dictionary* schemes = nullptr;
-    Real hOverDx = 1.3;
-    long reorderInterval = 100;
-    Vec<2> densityBand = Vec<2>(0.5, 1.5);
     solid::ElasticMaterial material;
 
+    // 'args': the command line of an application that can continue from a checkpoint (null:
+    // restarts are refused).
     template <class Model>
-    static SolidRunSettings read(io::CaseFiles& files, const std::string& program)
+    static SolidRunSettings read(io::CaseFiles& files, const std::string& program,
+                                 const io::ArgList* args = nullptr)
     {
         SolidRunSettings s;
-        s.control = io::RunControl::read(files.dict("system/controlDict"), program);
-        const auto& schemes = files.dict("system/sphSchemes");
-        s.schemes = &schemes;
-        checkModelSchemes<Model>(schemes, program);
-        if (schemes.found("smoothingLengthRatio"))
-            s.hOverDx = schemes.getInRange("smoothingLengthRatio", 1.0, 3.0);
-        if (schemes.found("reorderInterval"))
-            s.reorderInterval = static_cast<long>(schemes.getInRange("reorderInterval", 1, 1e9));
-        s.densityBand = schemes.getOrDefault<Vec<2>>("densityBand", s.densityBand);
-        if (!(s.densityBand[0] > 0 && s.densityBand[0] < 1 && s.densityBand[1] > 1))
-            schemes.fatal("densityBand", "densityBand (low high) is relative to rho0 and needs "
-                                         "0 < low < 1 < high");
+        s.readCommon<Model>(files, program, args);
         s.material = solid::ElasticMaterial::read(files.dict("constant/solidProperties"));
+        s.readStart(files, program, args);
         return s;
     }
 
@@ -112,22 +93,33 @@ std::vector<io::PointArray> solidArrays(const Scene& scene, const std::string& b
 }
 
 // Run a built solid scene to endTime (or until 'stop' answers a reason): .vtp/.pvd output with
-// the stress arrays, the energy monitor every step, the blow-up guard, re-sorting by cell;
-// 'extraMonitor' (may be empty) is called after each step with time, step and the energies.
+// the stress arrays, the energy monitor every step, the blow-up guard, re-sorting by cell,
+// checkpoints and the restart from settings.start; 'extraMonitor' (may be empty) is called after
+// each step (and, on a fresh start, for the initial state at step 0) with time, step and the
+// energies. The scene's stress and body labels go into every checkpoint; 'saveState' and
+// 'restoreState' add the application's own (its monitors' running figures).
 template <class Model, class Scene>
 void runSolidScene(Scene& scene, const SolidRunSettings& settings, io::CaseFiles& files,
                    const TimeStepLimits& limits, const std::string& bodyName,
                    const std::function<void(Real, long, const functionObjects::SolidEnergy&)>& extraMonitor,
-                   const std::function<std::string()>& stop = {})
+                   const std::function<std::string()>& stop = {},
+                   const std::function<io::StateMap()>& saveState = {},
+                   const std::function<void(const io::CheckpointState&)>& restoreState = {})
 {
     io::VtpWriter writer(files.dir(), files.name());
-    functionObjects::SolidEnergyMonitor energy(files.dir(), settings.material.shearModulus());
+    functionObjects::SolidEnergyMonitor energy(files.dir(), settings.material.shearModulus(),
+                                               settings.resumeAfter());
     BlowUpGuard<2> guard(settings.densityBand[0] * settings.material.rho0,
                          settings.densityBand[1] * settings.material.rho0);
     TimeLoop<Scene, typename Model::Integrator> loop(scene, settings.control, limits, guard,
                                                      writer, files.dir(), std::cout);
-    const auto e0 = energy.write(scene, 0.0, 0, 0.0);
-    if (extraMonitor) extraMonitor(0.0, 0, e0);
+    if (settings.start) loop.resumeFrom(*settings.start);
+    else
+    {
+        // The monitor files of a restarted run hold the initial rows already.
+        const auto e0 = energy.write(scene, 0.0, 0, 0.0);
+        if (extraMonitor) extraMonitor(0.0, 0, e0);
+    }
     loop.extraArrays = [&]() { return solidArrays(scene, bodyName); };
     loop.afterStep = [&](Real t, long step, Real dt) {
         const auto e = energy.write(scene, t, step, dt);
@@ -135,6 +127,15 @@ void runSolidScene(Scene& scene, const SolidRunSettings& settings, io::CaseFiles
         if (step % settings.reorderInterval == 0) scene.sortByCell();
     };
     if (stop) loop.stopRequested = stop;
+    loop.saveState = [&] {
+        auto state = scene.saveState();
+        if (saveState) state.merge(saveState());
+        return state;
+    };
+    loop.restoreState = [&](const io::CheckpointState& c) {
+        scene.restoreState(c);
+        if (restoreState) restoreState(c);
+    };
     loop.run();
     std::printf("Wrote %zu time(s) to %s.pvd\n", writer.written().size(),
                 (files.dir() / files.name()).string().c_str());

@@ -180,6 +180,13 @@ BOOST_AUTO_TEST_CASE(restoreChecksTheGeometry)
     BOOST_TEST(state.get("f", 2).size() == 2u);
     BOOST_TEST(errorOf([&] { state.get("f", 3); }).find("x.h5") != std::string::npos);
     BOOST_TEST(errorOf([&] { state.get("g"); }).find("no controller state 'g'") != std::string::npos);
+    // A monitor's running scalars: packed in order, unpacked into the same variables.
+    double a = 1.0 / 3.0, b = -0.0, c = 0, e = 0;
+    io::CheckpointState packed{{{"monitor", io::packScalars({&a, &b})}}, "x.h5"};
+    packed.unpackScalars("monitor", {&c, &e});
+    BOOST_TEST(c == a);
+    BOOST_TEST(std::signbit(e));
+    BOOST_TEST(errorOf([&] { packed.unpackScalars("monitor", {&c}); }).find("has 2 values, expected 1") != std::string::npos);
 }
 
 BOOST_AUTO_TEST_CASE(csvResumesAfterTheRestartTime)
