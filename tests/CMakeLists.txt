@@ -110,7 +110,13 @@ add_test(NAME outputIntegrity
                  ${PROJECT_SOURCE_DIR}/tutorials ${SPH_TEST_WORK}/outputIntegrity)
 set_tests_properties(outputIntegrity PROPERTIES LABELS regression TIMEOUT 300)
 
-# Regression: every bad input gives its clear error and exit code 1.
+# Regression: every bad input gives its clear error and exit code 1. The foreign HDF5 files of
+# its restart cases are written by a small program on the HDF5 C library (tests/writeForeignHdf5).
+add_executable(writeForeignHdf5 regression/writeForeignHdf5.c)
+target_include_directories(writeForeignHdf5 PRIVATE ${HDF5_C_INCLUDE_DIRS})
+target_compile_definitions(writeForeignHdf5 PRIVATE ${HDF5_C_DEFINITIONS})
+target_link_libraries(writeForeignHdf5 PRIVATE ${HDF5_C_LIBRARIES})
+set_target_properties(writeForeignHdf5 PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
 add_test(NAME badInputs
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/regression/badInputs.sh ${CMAKE_BINARY_DIR}/bin
                  ${PROJECT_SOURCE_DIR}/tutorials ${SPH_TEST_WORK}/badInputs)

@@ -6,7 +6,8 @@
 # TABLE (default WORK_DIR/BAD-INPUTS.md; the committed copy is tests/regression/BAD-INPUTS.md).
 # Usage: badInputs.sh BIN_DIR TUTORIALS_DIR WORK_DIR [TABLE]
 set -u
-bin=$1 tutorials=$2 work=$3
+# (absolute paths: each case runs inside its own folder)
+bin=$(realpath "$1") tutorials=$(realpath "$2") work=$(realpath -m "$3")
 mkdir -p "$work"
 table=${4:-$work/BAD-INPUTS.md}
 rows=$work/table.rows
@@ -178,16 +179,22 @@ check minDeltaTNegative poiseuille $D "'minDeltaT' must be non-negative" "echo '
 check minDeltaTFixedStep couette $D "only applies with 'adjustTimeStep yes;'" "sed -i 's/^adjustTimeStep .*/adjustTimeStep no;/; /^safetyFactor/d' $D && printf 'deltaT 1e-3;\\nminDeltaT 1e-6;\\n' >> $D"
 check minDeltaTAboveEnd damBreak $D "minDeltaT = 1 is not below endTime" "echo 'minDeltaT 1;' >> $D"
 
-# Checkpoint files: made once per application by a short run, then damaged.
+# Checkpoint files: made once per application by a short run (tutorial:endTime, checkpoints at
+# half of it and at the end), then damaged; valid HDF5 files of another program are written by
+# tests/writeForeignHdf5 (built next to the applications' bin/).
 ck=$work/checkpointSources
 rm -rf "$ck" && mkdir -p "$ck"
-for t in couette poiseuille; do
+for entry in couette:0.1 poiseuille:0.1 ringCollision:2e-6 oscillatingPlate:0.002; do
+    t=${entry%%:*} end=${entry#*:}
+    half=$(awk -v e="$end" 'BEGIN { printf "%.10g", e / 2 }')
     cp -r "$tutorials/$t" "$ck/$t" && rm -rf "$ck/$t"/VTK "$ck/$t"/postProcessing "$ck/$t"/checkpoints
-    sed -i 's/^endTime .*/endTime 0.1;/; s/^writeInterval .*/writeInterval 0.05;/; /^checkpoint/d' "$ck/$t/system/controlDict"
-    echo "checkpointInterval 0.05;" >> "$ck/$t/system/controlDict"
+    sed -i "s/^endTime .*/endTime $end;/; s/^writeInterval .*/writeInterval $half;/; /^checkpoint/d" "$ck/$t/system/controlDict"
+    echo "checkpointInterval $half;" >> "$ck/$t/system/controlDict"
     app=$(awk '$1 == "application" { gsub(";", "", $2); print $2 }' "$ck/$t/system/controlDict")
     ( cd "$ck/$t" && "$bin/$app" > log 2>&1 ) || { echo "FAIL: making the $t checkpoint"; tail -5 "$ck/$t/log"; exit 1; }
 done
+"$bin/../tests/writeForeignHdf5" "$ck/foreign.h5" plain && "$bin/../tests/writeForeignHdf5" "$ck/formatOnly.h5" formatOnly ||
+    { echo "FAIL: writing the foreign HDF5 files ($bin/../tests/writeForeignHdf5)"; exit 1; }
 newest='$(ls checkpoints/checkpoint_*.h5 | tail -1)'
 K="checkpoints/checkpoint_"
 ARGS=-restart check restartWithoutCheckpoint couette "checkpoint_" "no checkpoint to continue from" "rm -rf checkpoints"
@@ -203,6 +210,20 @@ ARGS="-restartFrom nowhere.h5" check restartFromMissing poiseuille "nowhere.h5" 
 ARGS="-restart -restartFrom x.h5" check restartTwice couette "" "either -restart .* or -restartFrom FILE, not both" "true"
 ARGS="-restartFrom" check restartFromNoFile damBreak "" "-restartFrom needs a checkpoint file" "true"
 ARGS="-restartFrom constant/g" check restartFromDictionary damBreak "constant/g" "it is not an HDF5 file" "true"
+ARGS="-restartFrom foreign.h5" check restartFromForeignHdf5 damBreak "foreign.h5" "HDF5 file of another program: the root attribute 'format' = .sphSuite checkpoint. is missing \(the file holds /fields" "cp $ck/foreign.h5 ."
+ARGS=-restart check checkpointForeignHdf5 poiseuille "$K" "HDF5 file of another program" "cp -r $ck/poiseuille/checkpoints . && cp $ck/foreign.h5 $newest"
+ARGS="-restartFrom formatOnly.h5" check restartFromFormatOnly couette "formatOnly.h5" "attribute 'version' is missing" "cp $ck/formatOnly.h5 ."
+
+# Restarts of the elastic solids, and checkpoints crossing between fluid and solid applications.
+ARGS="-restartFrom nowhere.h5" check solidRestartFromMissing ringCollision "nowhere.h5" "checkpoint file does not exist" "true"
+ARGS=-restart check solidRestartWithoutCheckpoint oscillatingPlate "checkpoint_" "no checkpoint to continue from" "rm -rf checkpoints"
+ARGS="-restartFrom foreign.h5" check solidRestartFromForeignHdf5 oscillatingPlate "foreign.h5" "HDF5 file of another program: the root attribute 'format'" "cp $ck/foreign.h5 ."
+ARGS=-restart check solidCheckpointTruncated ringCollision "$K" "not a usable sphSuite checkpoint: HDF5 cannot open it" "cp -r $ck/ringCollision/checkpoints . && f=$newest && head -c \$(( \$(stat -c %s \$f) / 2 )) \$f > tmp && mv tmp \$f"
+check solidLatestTimeTruncated oscillatingPlate "$K" "not a usable sphSuite checkpoint" "cp -r $ck/oscillatingPlate/checkpoints . && f=$newest && head -c 3000 \$f > tmp && mv tmp \$f && echo 'startFrom latestTime;' >> $D"
+ARGS=-restart check solidGeometryChanged ringCollision "$K" "the geometry or dx changed" "cp -r $ck/ringCollision/checkpoints . && sed -i 's/^innerRadius .*/innerRadius 0.029;/' $R"
+ARGS=-restart check fluidCheckpointToSolid ringCollision "$K" "written by couetteSPH, not by ringCollisionSPH" "cp -r $ck/couette/checkpoints ."
+ARGS=-restart check solidCheckpointToFluid damBreak "$K" "written by ringCollisionSPH, not by damBreakSPH" "cp -r $ck/ringCollision/checkpoints ."
+ARGS="-restartFrom rings.h5" check solidCheckpointToOtherSolid oscillatingPlate "rings.h5" "written by ringCollisionSPH, not by oscillatingPlateSPH" "cp \$(ls $ck/ringCollision/checkpoints/checkpoint_*.h5 | tail -1) rings.h5"
 
 # Command-line errors.
 out=$("$bin/couetteSPH" -case "$work/doesNotExist" 2>&1); code=$?
@@ -219,7 +240,10 @@ if [ $code -eq 0 ] && echo "$out" | grep -q "Usage: poiseuilleSPH"; then echo "o
     echo "tutorial (the command runs in the copied case folder; \`-restart\` etc. are the command-line"
     echo "options given), runs the application and checks that it exits with status 1 and a message"
     echo "naming the file and what is wrong. None crashes, none is silently accepted. SRC/<app>/"
-    echo "checkpoints are made by a short run of the tutorial with checkpointInterval 0.05. $pass cases."
+    echo "checkpoints are made by a short run of the tutorial with checkpoints at half its endTime"
+    echo "and at the end (channels 0.1 s, rings 2 us, plate 2 ms); SRC/foreign.h5 (another program's"
+    echo "HDF5 file) and SRC/formatOnly.h5 (only the checkpoint's format attribute) by"
+    echo "tests/regression/writeForeignHdf5.c. $pass cases."
     echo
     echo "| # | case | application | bad input (edit in the case folder; options) | where (file, line, key) | error |"
     echo "|---|---|---|---|---|---|"

@@ -224,6 +224,31 @@ struct Reader
         }
         return names;
     }
+    // What a group holds, for messages: its first few members and attributes.
+    std::string contents(hid_t group) const
+    {
+        std::string s;
+        const auto add = [&](const std::string& what) { s += (s.empty() ? "" : ", ") + what; };
+        H5G_info_t info;
+        const hsize_t shown = 6;
+        if (H5Gget_info(group, &info) >= 0)
+            for (hsize_t k = 0; k < info.nlinks && k < shown; ++k)
+            {
+                char buf[128];
+                if (H5Lget_name_by_idx(group, ".", H5_INDEX_NAME, H5_ITER_INC, k, buf, sizeof buf,
+                                       H5P_DEFAULT) > 0)
+                    add("/" + std::string(buf));
+            }
+        for (hsize_t k = 0; k < shown; ++k)
+        {
+            char buf[128];
+            if (H5Aget_name_by_idx(group, ".", H5_INDEX_NAME, H5_ITER_INC, k, buf, sizeof buf,
+                                   H5P_DEFAULT) <= 0)
+                break;  // no more attributes
+            add("attribute '" + std::string(buf) + "'");
+        }
+        return s.empty() ? "nothing" : s;
+    }
     hid_t group(hid_t where, const char* name) const
     {
         if (H5Lexists(where, name, H5P_DEFAULT) <= 0) fail(std::string("group '") + name + "' is missing");
@@ -373,8 +398,13 @@ CheckpointData CheckpointData::read(const fs::path& file)
     if (H5Fis_hdf5(file.c_str()) <= 0) r.fail("it is not an HDF5 file");
     Handle f(H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose);
     if (!f.valid()) r.fail("HDF5 cannot open it (truncated?)");
-    if (H5Aexists(f, "format") <= 0 || r.stringAttribute(f, "format") != formatName)
-        r.fail("it is an HDF5 file but not a sphSuite checkpoint (no format \"sphSuite checkpoint\")");
+    // Another program's HDF5 file: say what is missing and what it holds instead.
+    if (H5Aexists(f, "format") <= 0)
+        r.fail("it is an HDF5 file of another program: the root attribute 'format' = \"" +
+               std::string(formatName) + "\" is missing (the file holds " + r.contents(f) + ")");
+    if (const auto format = r.stringAttribute(f, "format"); format != formatName)
+        r.fail("it is an HDF5 file of another program: its root attribute 'format' is \"" +
+               format + "\", not \"" + formatName + "\"");
     const int version = r.attribute<int>(f, "version", H5T_NATIVE_INT);
     if (version != formatVersion)
         r.fail("format version " + std::to_string(version) + ", this build reads version " +
