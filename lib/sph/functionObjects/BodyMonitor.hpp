@@ -116,8 +116,7 @@ public:
     BodyMonitor(const std::filesystem::path& caseDir, int nBodies, Real linkDistance,
                 Real contactRange, double resumeAfter = -1.0)
         : csv_(caseDir / "postProcessing" / "bodies.csv", columns(nBodies), resumeAfter),
-          nBodies_(nBodies),
-          link_(linkDistance), contact_(contactRange)
+          nBodies_(nBodies), link_(linkDistance), contact_(contactRange)
     {
     }
 
