@@ -96,6 +96,14 @@ foreach(entry couette:0.2:restart poiseuille:0.2:latestTime damBreak:0.04:restar
     set_tests_properties(restartExact_${tutorial} PROPERTIES LABELS regression)
 endforeach()
 
+# The leapfrog keeps the rates of its last evaluation between steps: they go into the
+# checkpoint and move with the particles when they are re-sorted (every 7 steps here).
+add_test(NAME restartExact_damBreakLeapfrog
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/regression/restartExact.sh ${CMAKE_BINARY_DIR}/bin
+                 ${PROJECT_SOURCE_DIR}/tutorials/damBreak ${SPH_TEST_WORK}/restartLeapfrog 0.04 restart
+                 "sph_set constant/damBreakProperties dx 2.286e-3 && sph_set constant/damBreakProperties tankHeight 0.17145 && sph_set system/sphSchemes timeIntegration leapfrog")
+set_tests_properties(restartExact_damBreakLeapfrog PROPERTIES LABELS regression)
+
 # Blow-up: deliberately unstable runs stop within a few steps with the diagnosis and the last
 # good state (blowUp.pvd, checkpoints/blowUp_lastGood.h5).
 add_test(NAME blowUp

@@ -212,7 +212,7 @@ private:
     Boundary boundary_;
     // Cells of half the support (CellList's Reach 2): half the distance tests of support-sized
     // cells are hits instead of a third (issue 6 throughput; benchmarks/README.md).
-    using Cells = CellList<Dim, 1>;
+    using Cells = CellList<Dim, 2>;
     Cells cells_;
     std::vector<SceneRates> rates_;
     bool wallSuction_ = false;

@@ -14,7 +14,7 @@ struct PairGeometry
     Real r2;         // |r_ij|^2
     Real r;          // |r_ij|
     Vec<Dim> gradW;  // grad_i W(|r_ij|, h)
-    Real W;          // W(|r_ij|, h); computed only when a term of the list asks for it
+    Real W = 0;      // W(|r_ij|, h); computed only when a term that is on asks for it
 };
 
 // Per-particle sums a term list accumulates for particle i over its neighbours.

@@ -174,7 +174,7 @@ BOOST_AUTO_TEST_CASE(interpolation_is_exact_for_constants_and_close_for_linear_f
     const auto dom = Domain<2>::box(Vec<2>(0, 0), Vec<2>(4, 4), {true, false});
     const kernels::CubicSpline<2> W(1.3 * dx);
     const functionObjects::SphInterpolation<2, kernels::CubicSpline<2>> probe(ps, dom, W);
-    for (const Vec<2> x : {Vec<2>(1.23, 2.07), Vec<2>(0.01, 1.5), Vec<2>(3.99, 2.5)})
+    for (const Vec<2>& x : {Vec<2>(1.23, 2.07), Vec<2>(0.01, 1.5), Vec<2>(3.99, 2.5)})
     {
         const auto u = probe.velocity(x);
         BOOST_REQUIRE(u.has_value());
