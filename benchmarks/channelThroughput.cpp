@@ -18,6 +18,7 @@
 #include <omp.h>
 #include <sstream>
 #include <string>
+#include <unistd.h>
 #include <vector>
 
 using namespace sph;
@@ -34,9 +35,23 @@ std::vector<int> parseList(const std::string& s)
     return out;
 }
 
-// Wall seconds of 'steps' steps of a Poiseuille channel N particles across and N along.
-double runOnce(int N, int steps, std::size_t& particles, std::size_t& ghosts)
+// Resident memory of this process [bytes] (/proc/self/statm).
+double residentBytes()
 {
+    long pages = 0, resident = 0;
+    if (FILE* f = std::fopen("/proc/self/statm", "r"))
+    {
+        if (std::fscanf(f, "%ld %ld", &pages, &resident) != 2) resident = 0;
+        std::fclose(f);
+    }
+    return double(resident) * double(sysconf(_SC_PAGESIZE));
+}
+
+// Wall seconds of 'steps' steps of a Poiseuille channel N particles across and N along;
+// 'bytes': the memory the scene and integrator hold at the end (resident growth over the run).
+double runOnce(int N, int steps, std::size_t& particles, std::size_t& ghosts, double& bytes)
+{
+    const double before = residentBytes();
     setups::ChannelParameters ch;
     ch.width = 4e-3;
     ch.length = 4e-3;
@@ -65,6 +80,7 @@ double runOnce(int N, int steps, std::size_t& particles, std::size_t& ghosts)
         if ((s + 1) % 100 == 0) scene.sortByCell();
     }
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    bytes = residentBytes() - before;
     particles = scene.particles().realCount();
     scene.computeRates(steps * dt);  // untimed: only to count the ghosts of the final state
     ghosts = scene.particles().ghostCount();
@@ -96,21 +112,37 @@ int main(int argc, char** argv)
     }
     std::printf("# poiseuilleSPH physics, %d steps (2 force evaluations each), median of %d runs\n",
                 steps, repeats);
-    std::printf("%10s %8s %8s %7s %12s %16s %14s\n", "particles", "ghosts", "threads", "steps",
-                "wallSeconds", "particleSteps/s", "ns/particleStep");
+    std::printf("# bytes/particle: resident memory the run added, over real particles (ghosts and\n"
+                "# integrator included); efficiency: wall(1 thread) / (threads x wall), same size\n");
+    std::printf("%10s %8s %8s %7s %12s %16s %14s %14s %10s\n", "particles", "ghosts", "threads",
+                "steps", "wallSeconds", "particleSteps/s", "ns/particleStep", "bytes/particle",
+                "efficiency");
     for (int n : sizes)
+    {
+        double oneThread = 0;
         for (int t : threads)
         {
             omp_set_num_threads(t);
             std::vector<double> walls;
             std::size_t particles = 0, ghosts = 0;
-            for (int r = 0; r < repeats; ++r) walls.push_back(runOnce(n, steps, particles, ghosts));
+            double bytes = 0, maxBytes = 0;
+            for (int r = 0; r < repeats; ++r)
+            {
+                walls.push_back(runOnce(n, steps, particles, ghosts, bytes));
+                maxBytes = std::max(maxBytes, bytes);
+            }
             std::sort(walls.begin(), walls.end());
             const double median = walls[walls.size() / 2];
             const double rate = double(particles) * steps / median;
-            std::printf("%10zu %8zu %8d %7d %12.4f %16.4g %14.1f\n", particles, ghosts, t, steps,
-                        median, rate, 1e9 / rate);
+            if (t == 1) oneThread = median;
+            char efficiency[16] = "-";
+            if (t > 1 && oneThread > 0)
+                std::snprintf(efficiency, sizeof efficiency, "%.2f", oneThread / (t * median));
+            std::printf("%10zu %8zu %8d %7d %12.4f %16.4g %14.1f %14.0f %10s\n", particles, ghosts,
+                        t, steps, median, rate, 1e9 / rate, maxBytes / double(particles),
+                        efficiency);
             std::fflush(stdout);
         }
+    }
     return 0;
 }

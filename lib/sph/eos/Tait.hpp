@@ -19,11 +19,14 @@ public:
     static constexpr const char* name = "Tait";
 
     Tait(Real rho0, Real c0, Real gamma, Real p0)
-        : rho0_(rho0), c0_(c0), gamma_(gamma), p0_(p0), K_(rho0 * c0 * c0 / gamma)
+        : rho0_(rho0), c0_(c0), gamma_(gamma), p0_(p0), K_(rho0 * c0 * c0 / gamma),
+          integerGamma_(gamma == std::floor(gamma) && gamma >= 1 && gamma <= 16
+                            ? static_cast<int>(gamma)
+                            : 0)
     {
     }
 
-    Real pressure(Real rho) const { return p0_ + K_ * (std::pow(rho / rho0_, gamma_) - 1.0); }
+    Real pressure(Real rho) const { return p0_ + K_ * (power(rho / rho0_) - 1.0); }
 
     // rho such that pressure(rho) = p.
     Real density(Real p) const { return rho0_ * std::pow(1.0 + (p - p0_) / K_, 1.0 / gamma_); }
@@ -38,7 +41,22 @@ public:
     Real bulkModulus() const { return K_; }
 
 private:
+    // (rho/rho0)^Gamma; for a whole Gamma (7 for water) by squaring, several times cheaper than
+    // std::pow, which was 2% of a dam-break run.
+    Real power(Real ratio) const
+    {
+        if (integerGamma_ == 0) return std::pow(ratio, gamma_);
+        Real result = 1.0, base = ratio;
+        for (int e = integerGamma_; e > 0; e >>= 1)
+        {
+            if (e & 1) result *= base;
+            base *= base;
+        }
+        return result;
+    }
+
     Real rho0_, c0_, gamma_, p0_, K_;
+    int integerGamma_;  // 0: Gamma is not a whole number
 };
 
 } // namespace sph::eos
