@@ -5,7 +5,10 @@
 //   g++ -O2 -std=c++17 -I/usr/include/eigen3 linearModes.cpp -o linearModes
 //   ./linearModes H/dx [h/dx=1.3] [corr: 0 standard, 1 gradient only, 2 gradient+momentum] [eig=1]
 //                 [clampShift=0] [freeFree=0] [fixedStress=0] [printColumns=0] [hourglassAlpha=0]
+//   eig = 2: sparse inverse iteration about the theoretical omega^2 from the Euler-Bernoulli shape
+//   (for H/dx = 20, 8,000 dofs, where the dense solvers of eig = 1 are too slow).
 #include <Eigen/Dense>
+#include <Eigen/SparseLU>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -54,6 +57,28 @@ int main(int argc, char** argv) {
   double rq = -w.dot(apply(w)) / w.dot(w);
   printf("H/dx %d h/dx %.2f corr %d: dofs %d theory omega %.4f  Rayleigh(EB shape) omega %.4f (T err %+.2f%%)\n", n, hf, corrected, nd, wth, std::sqrt(rq), 100 * (wth / std::sqrt(rq) - 1));
   if (!doEig) return 0;
+  if (doEig == 2) {
+    // Columns of A by probing: A couples particles within 4h (gradient, then divergence), so the
+    // unit vectors of one lattice row's dofs in columns more than 8h apart share one application.
+    std::vector<Triplet<double>> trip; int stride = (int)std::ceil((8 * h + dx) / dx) + 1;
+    for (int j = 0; j < n; ++j) for (int ox = 0; ox < stride; ++ox) for (int comp = 0; comp < 2; ++comp) {
+      VectorXd e = VectorXd::Zero(nd); std::vector<int> cols;
+      for (int i = 0; i < N; ++i) if (dof[i] >= 0 && i / (nx + nc) == j) { int col = (int)std::floor(x[i][0] / dx); if (((col % stride) + stride) % stride == ox) { e[dof[i] + comp] = 1; cols.push_back(i); } }
+      if (cols.empty()) continue; VectorXd Ae = apply(e);
+      for (int i = 0; i < N; ++i) if (dof[i] >= 0) for (int c2 = 0; c2 < 2; ++c2) { double v = Ae[dof[i] + c2]; if (v == 0) continue;
+        int owner = -1; for (int jj : cols) if (std::abs(x[jj][0] - x[i][0]) <= 4 * h + 1e-12) { owner = jj; break; }
+        if (owner >= 0) trip.emplace_back(dof[i] + c2, dof[owner] + comp, v); }
+    }
+    SparseMatrix<double> A(nd, nd); A.setFromTriplets(trip.begin(), trip.end());
+    SparseMatrix<double> At = A.transpose(); printf("sparse A: %ld nonzeros, asymmetry %.3e\n", (long)A.nonZeros(), (SparseMatrix<double>(A - At)).norm() / A.norm());
+    { VectorXd t = w; double d = (A * t - apply(t)).norm() / apply(t).norm(); printf("probe check |A w - apply(w)| / |apply(w)| = %.2e\n", d); }
+    SparseMatrix<double> M = -A; for (int c = 0; c < nd; ++c) M.coeffRef(c, c) -= wth * wth; M.makeCompressed();
+    SparseLU<SparseMatrix<double>> lu; lu.compute(M); if (lu.info() != Success) { printf("LU failed\n"); return 1; }
+    VectorXd v = w.normalized(); double lam = 0;
+    for (int it = 0; it < 200; ++it) { VectorXd y = lu.solve(v); double nl = wth * wth + v.dot(v) / v.dot(y); v = y.normalized(); if (it > 5 && std::abs(nl - lam) < 1e-12 * std::abs(nl)) { lam = nl; break; } lam = nl; }
+    double rq2 = -v.dot(A * v) / v.dot(v); double om = std::sqrt(rq2);
+    printf("inverse iteration: overlap with EB %.3f omega %.4f T err %+.2f%%\n", std::abs(v.dot(w.normalized())), om, 100 * (wth / om - 1));
+    return 0; }
   MatrixXd A(nd, nd); for (int c = 0; c < nd; ++c) { VectorXd e = VectorXd::Zero(nd); e[c] = 1; A.col(c) = apply(e); }
   printf("asymmetry |A-A^T|/|A| = %.3e\n", (A - A.transpose()).norm() / A.norm());
   double asym = (A - A.transpose()).norm() / A.norm();
