@@ -11,6 +11,7 @@ set title sprintf("Oscillating plate: tip displacement (T_theory = %.4f s)", Tth
 plot for [n in list] R."/plateTip_H".n.".csv" every ::1 using ($1/Ttheory):2 with lines lw 2 title "H/dx = ".n, \
      0 with lines lc "black" dt 2 notitle
 set output R."/energy.png"
+set key below maxrows 3
 set ylabel "energy [J/m]"
 set title "Oscillating plate: kinetic, elastic and total energy"
 plot for [n in list] R."/solidEnergy_H".n.".csv" every ::1 using ($1/Ttheory):5 with lines lw 1 title "kinetic, H/dx = ".n, \
