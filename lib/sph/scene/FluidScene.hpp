@@ -136,7 +136,7 @@ public:
     void sortByCell()
     {
         particles_.clearGhosts();
-        CellList<Dim> cl;
+        Cells cl;  // the loop's own cells, so each row range is contiguous in memory
         cl.build(particles_.x, particles_.realCount(), domain_, kernel_.support());
         particles_.permuteReal(cl.sortedIndex());
         // The rates move with their particles: the leapfrog's next kick uses them.
