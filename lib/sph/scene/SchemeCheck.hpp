@@ -19,10 +19,15 @@ inline void checkSchemeWord(const io::Dictionary& schemes, const std::string& pr
     const std::string asked = schemes.get<std::string>(key);
     for (const auto& c : compiled)
         if (c == asked) return;
-    std::string valid;
-    for (const auto& c : compiled) valid += (valid.empty() ? "" : " ") + c;
-    schemes.fatal(key, program + " was compiled with " + key + " " + compiled.front() +
-                           "; the case asks for '" + asked + "'. Valid: (" + valid + ")");
+    std::string valid, offered;
+    for (std::size_t k = 0; k < compiled.size(); ++k)
+    {
+        valid += (k == 0 ? "" : " ") + compiled[k];
+        offered += (k == 0 ? "" : (k + 1 == compiled.size() ? " or " : ", ")) + compiled[k];
+    }
+    schemes.fatal(key, program + (compiled.size() > 1 ? " offers " : " was compiled with ") + key +
+                           " " + offered + "; the case asks for '" + asked + "'. Valid: (" +
+                           valid + ")");
 }
 
 // An optional term the program was compiled without must not be asked for.
