@@ -6,6 +6,7 @@
 #pragma once
 
 #include "sph/core/FatalError.hpp"
+#include "sph/integrators/IntegratorNames.hpp"
 #include "sph/io/Checkpoint.hpp"
 
 #include <string>
@@ -16,16 +17,6 @@
 
 namespace sph::integrators
 {
-
-namespace detail
-{
-template <class T, class Scene, class = void>
-struct HasIntegratorState : std::false_type {};
-template <class T, class Scene>
-struct HasIntegratorState<T, Scene,
-                          std::void_t<decltype(std::declval<const T&>().saveState(
-                              std::declval<const Scene&>()))>> : std::true_type {};
-} // namespace detail
 
 template <class... Schemes>
 class IntegratorChoice
@@ -40,11 +31,6 @@ public:
             throw FatalError("timeIntegration: no scheme '" + scheme + "' in this program");
     }
 
-    std::string selected() const
-    {
-        return std::visit([](const auto& s) { return std::string(std::decay_t<decltype(s)>::name); },
-                          scheme_);
-    }
     int forceEvaluationsPerStep() const
     {
         return std::visit([](const auto& s) { return std::decay_t<decltype(s)>::forceEvaluationsPerStep; },
@@ -62,7 +48,7 @@ public:
     {
         return std::visit(
             [&](const auto& s) {
-                if constexpr (detail::HasIntegratorState<std::decay_t<decltype(s)>, Scene>::value)
+                if constexpr (HasIntegratorState<std::decay_t<decltype(s)>, Scene>::value)
                     return s.saveState(scene);
                 else return io::StateMap{};
             },
@@ -74,7 +60,7 @@ public:
     {
         std::visit(
             [&](auto& s) {
-                if constexpr (detail::HasIntegratorState<std::decay_t<decltype(s)>, Scene>::value)
+                if constexpr (HasIntegratorState<std::decay_t<decltype(s)>, Scene>::value)
                     s.restoreState(scene, c);
             },
             scheme_);

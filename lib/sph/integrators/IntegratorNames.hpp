@@ -1,10 +1,12 @@
 // integratorNames<Integrator>(): the timeIntegration words a Model's integrator answers to: one
 // scheme's name, or every scheme of an IntegratorChoice. integratorName(): them joined by '|',
-// for the log.
+// for the log. integrators::HasIntegratorState<I, Scene>: whether an integrator carries state
+// between steps (saveState/restoreState, the leapfrog's rates) that checkpoints must hold.
 #pragma once
 
 #include <string>
 #include <type_traits>
+#include <utility>
 #include <vector>
 
 namespace sph
@@ -32,5 +34,15 @@ std::string integratorName()
     for (const auto& n : integratorNames<Integrator>()) s += (s.empty() ? "" : "|") + n;
     return s;
 }
+
+namespace integrators
+{
+template <class I, class Scene, class = void>
+struct HasIntegratorState : std::false_type {};
+template <class I, class Scene>
+struct HasIntegratorState<I, Scene,
+                          std::void_t<decltype(std::declval<const I&>().saveState(
+                              std::declval<const Scene&>()))>> : std::true_type {};
+} // namespace integrators
 
 } // namespace sph

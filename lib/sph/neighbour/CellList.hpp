@@ -45,7 +45,6 @@ public:
         for (int a = 0; a < Dim; ++a) s *= width;
         return s;
     }
-    static constexpr int ipow3() { return stencilSize(); }  // the name of Reach 1
 
     // Bin positions x[0..n) into cells of at least 'minCellSize' / Reach ('minCellSize' is the
     // interaction radius).

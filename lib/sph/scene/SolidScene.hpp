@@ -82,7 +82,7 @@ public:
 #pragma omp parallel for schedule(static)
         for (long c = 0; c < nCells; ++c)
         {
-            std::array<std::size_t, CellList<Dim>::ipow3()> near;
+            std::array<std::size_t, CellList<Dim>::stencilSize()> near;
             int nNear = 0;
             cells_.forEachNeighbourCell(c, [&](std::size_t nc) { near[nNear++] = nc; });
             for (std::size_t k = cells_.cellStart(c); k < cells_.cellStart(c + 1); ++k)
@@ -211,7 +211,7 @@ private:
 #pragma omp parallel for schedule(static)
         for (long c = 0; c < nCells; ++c)
         {
-            std::array<std::size_t, CellList<Dim>::ipow3()> near;
+            std::array<std::size_t, CellList<Dim>::stencilSize()> near;
             int nNear = 0;
             cells_.forEachNeighbourCell(c, [&](std::size_t nc) { near[nNear++] = nc; });
             for (std::size_t k = cells_.cellStart(c); k < cells_.cellStart(c + 1); ++k)

@@ -40,8 +40,6 @@
 #include <optional>
 #include <ostream>
 #include <string>
-#include <type_traits>
-#include <utility>
 
 namespace sph
 {
@@ -211,12 +209,8 @@ public:
 
 private:
     // An integrator that carries state between steps (the leapfrog's rates) checkpoints it.
-    template <class I, class = void>
-    struct IntegratorHasState : std::false_type {};
-    template <class I>
-    struct IntegratorHasState<I, std::void_t<decltype(std::declval<const I&>().saveState(
-                                     std::declval<const Scene&>()))>> : std::true_type {};
-    static constexpr bool hasIntegratorState = IntegratorHasState<Integrator>::value;
+    static constexpr bool hasIntegratorState =
+        integrators::HasIntegratorState<Integrator, Scene>::value;
 
     static bool isIntegratorEntry(const std::string& key)
     {
