@@ -6,6 +6,7 @@
 #pragma once
 
 #include "sph/core/FatalError.hpp"
+#include "sph/core/MemoryUse.hpp"
 #include "sph/integrators/IntegratorNames.hpp"
 #include "sph/io/Checkpoint.hpp"
 
@@ -41,6 +42,11 @@ public:
     void step(Scene& scene, Real time, Real dt)
     {
         std::visit([&](auto& s) { s.step(scene, time, dt); }, scheme_);
+    }
+
+    MemoryGroup memoryUse() const
+    {
+        return std::visit([](const auto& s) { return s.memoryUse(); }, scheme_);
     }
 
     template <class Scene>

@@ -23,6 +23,7 @@
 // Usage (system/sphSchemes):  timeIntegration leapfrog;
 #pragma once
 
+#include "sph/core/MemoryUse.hpp"
 #include "sph/core/Types.hpp"
 #include "sph/io/Checkpoint.hpp"
 
@@ -139,6 +140,15 @@ public:
                 for (int k = 0; k < Dim; ++k) F[i].xsph[k] = x[Dim * i + k];
         }
         primed_ = true;
+    }
+
+    MemoryGroup memoryUse() const
+    {
+        MemoryGroup g{"integrator", {}};
+        g.add("positionRate", positionRate_);
+        g.add("vHalf", vHalf_);
+        g.add("rhoHalf", rhoHalf_);
+        return g;
     }
 
 private:

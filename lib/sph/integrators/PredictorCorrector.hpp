@@ -15,6 +15,7 @@
 // Usage (system/sphSchemes):  timeIntegration predictorCorrector;
 #pragma once
 
+#include "sph/core/MemoryUse.hpp"
 #include "sph/core/Types.hpp"
 
 #include <type_traits>
@@ -58,6 +59,18 @@ public:
         advance(scene, 0.5 * dt);
         scene.computeRates(time + 0.5 * dt);
         advance(scene, dt);
+    }
+
+    // The state at the start of the step, kept for the corrector.
+    MemoryGroup memoryUse() const
+    {
+        MemoryGroup g{"integrator", {}};
+        g.add("x0", x0_);
+        g.add("v0", v0_);
+        g.add("rho0", rho0_);
+        g.add("S0", S0_);
+        g.add("positionRate", positionRate_);
+        return g;
     }
 
 private:

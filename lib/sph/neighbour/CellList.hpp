@@ -14,6 +14,7 @@
 // fewer distance tests and fewer mispredicted branches for a few more cell ranges.
 #pragma once
 
+#include "sph/core/MemoryUse.hpp"
 #include "sph/core/Format.hpp"
 #include "sph/core/FatalError.hpp"
 #include "sph/core/Types.hpp"
@@ -260,6 +261,17 @@ private:
         return ijk;
     }
 
+public:
+    MemoryGroup memoryUse() const
+    {
+        MemoryGroup g{"cells", {}};
+        g.add("cellStart", cellStart_);
+        g.add("cellOf", cellOf_);
+        g.add("sorted", sorted_);
+        return g;
+    }
+
+private:
     Domain<Dim> domain_;
     std::array<int, Dim> cells_{};
     Vec<Dim> origin_ = Vec<Dim>::Zero();

@@ -9,6 +9,7 @@
 // them, so a scene that does not list such a term never allocates them.
 #pragma once
 
+#include "sph/core/MemoryUse.hpp"
 #include "sph/core/Types.hpp"
 
 #include <cstdint>
@@ -86,6 +87,22 @@ public:
     }
 
     // Copy the real particles of 'other' into this set, reusing its storage (no ghosts).
+    // The fields as allocated (ghost slots included), for the "Memory" line of the log.
+    MemoryGroup memoryUse(const std::string& group = "particles") const
+    {
+        MemoryGroup g{group, {}};
+        g.add("x", x);
+        g.add("v", v);
+        g.add("rho", rho);
+        g.add("p", p);
+        g.add("m", m);
+        g.add("type", type);
+        g.add("id", id);
+        g.add("ghostViscousVelocity", ghostViscousVelocity);
+        g.add("wallDistance", wallDistance);
+        return g;
+    }
+
     void copyRealFrom(const ParticleSet& other)
     {
         const std::size_t n = other.realCount_;

@@ -149,6 +149,13 @@ public:
     const ParticleSet<Dim>& particles() const { return particles_; }
     const std::vector<SceneRates>& rates() const { return rates_; }
     std::vector<SceneRates>& mutableRates() { return rates_; }  // a restart's (Leapfrog)
+    // The scene's per-particle storage (ghosts included), for the log's "Memory" line.
+    MemoryUse memoryUse() const
+    {
+        MemoryGroup rates{"rates", {}};
+        rates.add(hasXsph ? "dvdt,drhodt,xsph" : "dvdt,drhodt", rates_);
+        return {particles_.memoryUse(), rates, cells_.memoryUse()};
+    }
     // dr/dt: the velocity, plus the XSPH correction where the Model lists it (seed eq. 22).
     Vec<Dim> positionRate(std::size_t i) const
     {

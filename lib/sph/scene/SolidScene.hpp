@@ -164,6 +164,19 @@ public:
     const ParticleSet<Dim>& particles() const { return particles_; }
     const std::vector<SceneRates>& rates() const { return rates_; }
     std::vector<Tensor<Dim>>& deviatoricStress() { return S_; }
+    // The scene's per-particle storage, for the log's "Memory" line.
+    MemoryUse memoryUse() const
+    {
+        MemoryGroup solid{"solid", {}};
+        solid.add("body", body_);
+        solid.add("S", S_);
+        solid.add("stressOverRho2", stressRho2_);
+        solid.add("artificialStress", artificial_);
+        solid.add("normalisation", normInv_);
+        MemoryGroup rates{"rates", {}};
+        rates.add("dvdt,drhodt,xsph,gradV,gradVNormalisation,dSdt", rates_);
+        return {particles_.memoryUse(), solid, rates, cells_.memoryUse()};
+    }
     const std::vector<Tensor<Dim>>& deviatoricStress() const { return S_; }
     Vec<Dim> positionRate(std::size_t i) const
     {

@@ -151,6 +151,7 @@ public:
                 }))
                 fail(*failure);
 
+            if (!memoryLogged_) logMemory();
             if (afterStep) afterStep(time_, step_, dt);
             if (!byTime && step_ % static_cast<long>(control_.writeInterval) == 0) writeNow = true;
             const std::string stopReason = stopRequested ? stopRequested() : std::string();
@@ -311,6 +312,19 @@ private:
     }
 
     // The state before the step about to be taken, for the blow-up report.
+    // After the first step, when every buffer has its size: the bytes per particle of each
+    // field the scene, its integrator and the blow-up guard's last good copy hold.
+    void logMemory()
+    {
+        memoryLogged_ = true;
+        MemoryUse use = scene_.memoryUse();
+        use.push_back(integrator_.memoryUse());
+        MemoryGroup guard = lastGood_.particles.memoryUse("lastGood");
+        for (const auto& [key, values] : lastGood_.state) guard.add(key, values);
+        use.push_back(guard);
+        log_ << "Memory  : " << describeMemory(use, scene_.particles().realCount()) << "\n";
+    }
+
     void keepLastGood()
     {
         lastGood_.particles.copyRealFrom(scene_.particles());
@@ -498,6 +512,7 @@ private:
         long step = 0, writeIndex = 1, checkpointIndex = 1;
         std::size_t written = 0;
     } lastGood_;
+    bool memoryLogged_ = false;
     std::chrono::steady_clock::time_point wallStart_;
     std::clock_t cpuStart_ = 0;
 };

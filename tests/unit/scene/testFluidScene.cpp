@@ -192,3 +192,45 @@ BOOST_AUTO_TEST_CASE(cornerGetsTheDoubleReflection)
                   (ps.ghostViscousVelocity[g - ps.realCount()] - Vec<2>(0.3, 0.4)).norm() < 1e-15;
     BOOST_TEST(corner);
 }
+
+// The log's "Memory" line (MemoryUse): every field the scene allocates is counted, at its
+// capacity, and a Model without XSPH stores no XSPH rate (24 bytes of rates a particle in 2D,
+// not 40: "each scene pays only for the physics it uses", issue 6).
+BOOST_AUTO_TEST_CASE(memoryUseCountsEveryFieldTheSceneAllocates)
+{
+    auto scene = randomCloud(5);
+    scene.computeRates(0.0);
+    const std::size_t n = scene.particles().realCount();
+    const MemoryUse use = scene.memoryUse();
+    auto group = [&](const std::string& name) {
+        for (const auto& g : use)
+            if (g.name == name) return g;
+        BOOST_FAIL("no memory group " + name);
+        return MemoryGroup{};
+    };
+    auto field = [&](const MemoryGroup& g, const std::string& name) -> std::size_t {
+        for (const auto& f : g.fields)
+            if (f.name == name) return f.bytes;
+        return 0;
+    };
+    const auto particles = group("particles");
+    BOOST_TEST(field(particles, "x") >= n * sizeof(Vec<2>));
+    BOOST_TEST(field(particles, "rho") >= n * sizeof(Real));
+    BOOST_TEST(field(particles, "id") >= n * sizeof(std::int64_t));
+    BOOST_TEST(field(particles, "wallDistance") == 0u);  // these walls provide none
+    const auto rates = group("rates");
+    BOOST_TEST(rates.fields.size() == 1u);
+    BOOST_TEST(rates.bytes() >= n * sizeof(terms::Rates<2>));
+    BOOST_TEST(sizeof(terms::Rates<2>) < sizeof(terms::RatesWithXsph<2>));
+    BOOST_TEST(rates.fields[0].name == "dvdt,drhodt");
+    BOOST_TEST(group("cells").bytes() >= n * sizeof(std::size_t));
+
+    // The integrator's copy of the state at the start of the step (x0 v0 rho0 positionRate).
+    integrators::PredictorCorrector<2> pc;
+    pc.step(scene, 0.0, 1e-7);
+    BOOST_TEST(pc.memoryUse().bytes() >= n * (3 * sizeof(Vec<2>) + sizeof(Real)));
+
+    const std::string line = describeMemory(use, n);
+    BOOST_TEST(line.find(" bytes per particle: particles ") != std::string::npos, line);
+    BOOST_TEST(line.find("rates ") != std::string::npos, line);
+}
