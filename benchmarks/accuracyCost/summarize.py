@@ -90,6 +90,15 @@ def table(rows):
     return lines
 
 
+def title(scene, rows):
+    t = TITLES.get(scene, scene)
+    if scene == "poiseuille":  # the Reynolds number the driver ran, from the rows' notes
+        res = {n.split("Re ")[1].split()[0] for n in (r["note"] for r in rows) if "Re " in n}
+        if len(res) == 1:
+            t += ", Re %s" % res.pop()
+    return t
+
+
 def plot(results, scene, rows):
     sers = [(k, v) for k, v in series(rows).items()
             if any((number(r["error"]) or 0) > 0 and (number(r["wall_s"]) or 0) > 0 for r in v)]
@@ -112,7 +121,7 @@ def plot(results, scene, rows):
             style = style.replace("pt 7", "pt 5")
         plots.append("'%s' index %d using 1:2 with %s title '%s %s', '' index %d using 1:2:3 with labels offset 1,0.6 font ',8' notitle"
                      % (datafile, i, style, method, variant, i))
-    plots.append("0.01 with lines lc rgb 'gray' dt 3 title '1%'")
+    plots.append("0.01 with lines lc rgb 'black' dt 2 lw 1.5 title '1%'")
     script = "\n".join([
         "set terminal pngcairo size 900,620 font ',11'",
         "set output '%s'" % os.path.join(results, scene + ".png"),
@@ -122,7 +131,7 @@ def plot(results, scene, rows):
         "set key outside right top",
         "set xlabel 'wall time [s] (1 thread, shared 2-core machine)'",
         "set ylabel 'error (fraction; metric in %s.csv)'" % scene,
-        "set title \"%s\"" % TITLES.get(scene, scene),
+        "set title \"%s\"" % title(scene, rows),
         "plot " + ", ".join(plots),
     ])
     try:
