@@ -1,9 +1,10 @@
 #!/usr/bin/env python3
-"""summarize.py RESULTS_DIR: the accuracy-versus-cost tables and plots from RESULTS_DIR/*.csv.
+"""summarize.py RESULTS_DIR [README]: the accuracy-versus-cost tables and plots from RESULTS_DIR/*.csv.
 
 Writes RESULTS_DIR/summary.md (one table per scene, and the time to be within 1%) and, when
 gnuplot is installed, RESULTS_DIR/<scene>.png (log-log error against wall time, every method
-and variant on the same axes).
+and variant on the same axes). With README, the same tables replace the part of README between
+the lines '<!-- tables begin -->' and '<!-- tables end -->' (images linked as results/<scene>.png).
 
 Time to 1%: along each (method, variant) series in order of resolution, the first run whose
 error is <= 1% is found; the time is interpolated on the straight log-log line between it and
@@ -20,6 +21,8 @@ import sys
 
 SCENES = ["couette", "poiseuille", "damBreak", "periodicHill", "ringCollision", "oscillatingPlate"]
 TARGET = 0.01
+COLOURS = {"default": "dark-violet", "OpenFOAM": "red", "leapfrog": "dark-cyan", "safety0.5": "dark-orange",
+           "noXsph": "forest-green", "predictorCorrector": "dark-cyan"}
 
 TITLES = {
     "couette": "Couette, Re 0.5",
@@ -113,12 +116,16 @@ def plot(results, scene, rows):
                 if e and t and e > 0 and t > 0:
                     f.write("%g %g %s\n" % (t, e, r["resolution"]))
             f.write("\n\n")
+    errs = [number(r["error"]) for _, rs in sers for r in rs if (number(r["error"]) or 0) > 0]
+    yrange = "set yrange [%g:%g]" % (10 ** math.floor(math.log10(min(errs + [TARGET]) / 1.5)),
+                                     10 ** math.ceil(math.log10(max(errs + [TARGET]) * 1.5)))
     plots = []
     for i, ((method, variant), _) in enumerate(sers):
         style = "linespoints pt 7 ps 1.3 lw 2" if variant in ("default", "pimpleFoam", "interFoam", "simpleFoam") \
             else "linespoints pt 6 ps 1.2 lw 1 dt 2"
         if method == "OpenFOAM":
             style = style.replace("pt 7", "pt 5")
+        style += " lc rgb '%s'" % COLOURS.get(variant if method == "SPH" else "OpenFOAM", "dark-grey")
         plots.append("'%s' index %d using 1:2 with %s title '%s %s', '' index %d using 1:2:3 with labels offset 1,0.6 font ',8' notitle"
                      % (datafile, i, style, method, variant, i))
     plots.append("0.01 with lines lc rgb 'black' dt 2 lw 1.5 title '1%'")
@@ -126,6 +133,7 @@ def plot(results, scene, rows):
         "set terminal pngcairo size 900,620 font ',11'",
         "set output '%s'" % os.path.join(results, scene + ".png"),
         "set logscale xy",
+        yrange,
         "set format y '10^{%L}'",
         "set grid",
         "set key outside right top",
@@ -152,6 +160,7 @@ def main():
           "CSV's `metric` column and in README.md. OpenFOAM times are of its whole Allrun (mesh,",
           "solver, sampling); the solver's own ExecutionTime is in the CSV's `note` column.", ""]
     found = False
+    body = []
     for scene in SCENES:
         path = os.path.join(results, scene + ".csv")
         if not os.path.exists(path):
@@ -161,17 +170,32 @@ def main():
         if not rows:
             continue
         found = True
-        md += ["## %s" % scene, "", "Metric: `%s`" % rows[0]["metric"], ""]
-        md += table(rows)
-        md += ["", "Time to be within 1% (log-log interpolation between resolutions):", "",
+        sec = ["### %s" % scene, "", "Metric: `%s`" % rows[0]["metric"], ""]
+        sec += table(rows)
+        sec += ["", "Time to be within 1% (log-log interpolation between resolutions):", "",
                "| method | variant | wall | CPU |", "|---|---|---|---|"]
         for (method, variant), rs in series(rows).items():
-            md.append("| %s | %s | %s | %s |" % (method, variant, time_to_target(rs, "wall_s"),
-                                                 time_to_target(rs, "cpu_s")))
-        md.append("")
+            sec.append("| %s | %s | %s | %s |" % (method, variant, time_to_target(rs, "wall_s"),
+                                                  time_to_target(rs, "cpu_s")))
+        sec.append("")
         plot(results, scene, rows)
         if os.path.exists(os.path.join(results, scene + ".png")):
-            md += ["![%s](%s.png)" % (scene, scene), ""]
+            sec += ["![%s](@%s.png)" % (scene, scene), ""]
+        body += sec
+    md += [l.replace("### ", "## ", 1).replace("](@", "](") for l in body]
+    if len(sys.argv) > 2 and found:
+        readme = sys.argv[2]
+        text = open(readme).read()
+        begin, end = "<!-- tables begin -->", "<!-- tables end -->"
+        if begin in text and end in text:
+            head, rest = text.split(begin, 1)
+            tail = rest.split(end, 1)[1]
+            rel = os.path.relpath(results, os.path.dirname(os.path.abspath(readme)))
+            block = [l.replace("](@", "](%s/" % rel) for l in body]
+            with open(readme, "w") as f:
+                f.write(head + begin + "\n\n" + "\n".join(block) + "\n" + end + tail)
+        else:
+            print("summarize: no table markers in " + readme, file=sys.stderr)
     with open(os.path.join(results, "summary.md"), "w") as f:
         f.write("\n".join(md) + "\n")
     if not found:
