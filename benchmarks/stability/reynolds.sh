@@ -1,0 +1,94 @@
+# Reynolds-number study of the channel flows (sourced by ./run for the scene 'reynolds').
+# Seed paper §5.1: "pressure waves propagating from the boundary ... become significant during
+# simulations of higher Reynolds number flows and the calculation becomes unstable".
+#
+# Per variant (tutorial settings, or one cure), Re = 5, 20, 50, 100 (Couette: 5, 50); every
+# point runs (the time at which a run goes unstable is part of the result). Re enters the case as the tutorials' READMEs say: u_max = Re nu / width,
+# Poiseuille bodyForce = 8 nu u_max / width^2, Couette wallVelocity = u_max, and the tutorial's
+# sound-speed rule c0 = max(10 u_max, sqrt(bodyForce width / 0.01)) (Morris et al. 1997), which
+# a c0 variant multiplies. dx 2e-4 (20 particles across). Run length: 160 s (10 x the tutorial's
+# 16 s) up to Re 20; 48 s (3 x) at Re 50 and 100 (the number of steps grows as Re: CPU budget).
+# Results: results/reynolds<Scene>.csv, results/reynolds<Scene>.png.
+#
+# The baseline runs the tutorial application; the artificial-viscosity and density-diffusion
+# variants run <scene>StabSPH (channelStabSPH.cpp: the same program plus those two terms).
+
+reynoldsCase()   # reynoldsCase SCENE RE C0FACTOR -> sets RE_EDITS
+{
+    local scene=$1 re=$2 f=$3
+    local u F c0
+    u=$(awk -v r="$re" 'BEGIN { printf "%.6g", r * 1e-6 / 4e-3 }')
+    F=$(awk -v u="$u" 'BEGIN { printf "%.6g", 8e-6 * u / 1.6e-5 }')
+    if [ "$scene" = poiseuille ]; then
+        c0=$(awk -v u="$u" -v F="$F" -v f="$f" 'BEGIN { a = 10 * u; b = sqrt(F * 4e-3 / 0.01); printf "%.6g", f * (a > b ? a : b) }')
+        RE_EDITS=("constant/channelProperties:bodyForce=($F 0)" "constant/equationOfState:c0=$c0")
+    else
+        c0=$(awk -v u="$u" -v f="$f" 'BEGIN { printf "%.6g", f * 10 * u }')
+        RE_EDITS=("constant/channelProperties:wallVelocity=($u 0)" "constant/equationOfState:c0=$c0")
+    fi
+}
+
+reynoldsVariant()   # reynoldsVariant SCENE NAME C0FACTOR APP [EDIT ...]
+{
+    local scene=$1 name=$2 f=$3 app=$4; shift 4
+    local re T
+    for re in $RE_LIST; do
+        T=160
+        [ "$re" -ge 50 ] && T=48
+        [ $QUICK = 1 ] && T=1
+        APP=$app
+        BASE=("constant/channelProperties:dx=2e-4" "system/controlDict:endTime=$T"
+              "system/controlDict:writeInterval=$([ $QUICK = 1 ] && echo 1 || echo 16)")
+        reynoldsCase "$scene" "$re" "$f"
+        point "$scene" "$name" "$re" "${RE_EDITS[@]}" "$@"
+    done
+}
+
+TIMEOUT=900
+KEEP=1
+for RS in ${REYNOLDS_SCENES:-poiseuille couette}; do
+    RE_LIST="5 20 50 100"
+    [ "$RS" = couette ] && RE_LIST="5 50"
+    [ $QUICK = 1 ] && RE_LIST="5"
+    TUTORIAL=$RS
+    CSVNAME=reynolds${RS^}
+    echo "scene,sweep,label,edits,endTime,classification,reason,error,wallSeconds" > "$RESULTS/$CSVNAME.csv"
+    echo "== Reynolds study, $RS (work folder $WORK/$RS)"
+    reynoldsVariant "$RS" tutorial 1 "${RS}SPH"
+    reynoldsVariant "$RS" densityDiffusion0.1 1 "${RS}StabSPH" "system/sphSchemes:densityDiffusion=0.1"
+    if [ "$RS" = poiseuille ]; then
+        reynoldsVariant "$RS" noSlipGhosts 1 "${RS}SPH" "system/sphSchemes:ghostVelocity=noSlip"
+        reynoldsVariant "$RS" c0x0.5 0.5 "${RS}SPH"
+        reynoldsVariant "$RS" c0x2 2 "${RS}SPH"
+        reynoldsVariant "$RS" zeta1_0.05 1 "${RS}StabSPH" "system/sphSchemes:artificialViscosity={ zeta1 0.05; zeta2 0; }"
+    fi
+    if [ $QUICK = 0 ]; then
+        "$HERE/map" "$RESULTS/$CSVNAME.csv" "$RESULTS/$CSVNAME.png" \
+            "$RS: Reynolds number per variant (dx 2e-4; 160 s to Re 20, 48 s above)" 2> /dev/null ||
+            echo "run: map failed for $CSVNAME" >&2
+    fi
+    unset CSVNAME
+done
+
+# The cures' accuracy cost at the tutorial's own case (Poiseuille Re 5, dx 1e-4, 40 across):
+# the tutorial's 16 s, and 160 s (10 x) for the tutorial settings and the density diffusion.
+if [ $QUICK = 0 ] && [ -z "${REYNOLDS_SCENES:-}" ]; then
+    TUTORIAL=poiseuille
+    CSVNAME=cureCostPoiseuille
+    echo "scene,sweep,label,edits,endTime,classification,reason,error,wallSeconds" > "$RESULTS/$CSVNAME.csv"
+    echo "== cures' accuracy cost, Poiseuille Re 5 at the tutorial resolution dx 1e-4"
+    BASE=("system/controlDict:endTime=16")
+    APP=poiseuilleSPH
+    point poiseuille cost tutorial
+    point poiseuille cost c0x0.5 "constant/equationOfState:c0=0.008"
+    point poiseuille cost c0x2 "constant/equationOfState:c0=0.032"
+    APP=poiseuilleStabSPH
+    point poiseuille cost zeta1_0.05 "system/sphSchemes:artificialViscosity={ zeta1 0.05; zeta2 0; }"
+    point poiseuille cost densityDiffusion0.1 "system/sphSchemes:densityDiffusion=0.1"
+    BASE=("system/controlDict:endTime=160" "system/controlDict:writeInterval=16")
+    APP=poiseuilleSPH
+    point poiseuille long160 tutorial
+    APP=poiseuilleStabSPH
+    point poiseuille long160 densityDiffusion0.1 "system/sphSchemes:densityDiffusion=0.1"
+    unset CSVNAME
+fi
