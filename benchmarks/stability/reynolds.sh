@@ -2,8 +2,8 @@
 # Seed paper §5.1: "pressure waves propagating from the boundary ... become significant during
 # simulations of higher Reynolds number flows and the calculation becomes unstable".
 #
-# Per variant (tutorial settings, or one cure), Re = 5, 20, 50, 100 (Couette: 5, 50); every
-# point runs (the time at which a run goes unstable is part of the result). Re enters the case as the tutorials' READMEs say: u_max = Re nu / width,
+# Per variant (tutorial settings, or one cure), Re = 5, 20, 50 (Couette: 5, 50); every point
+# runs (the time at which a run goes unstable is part of the result). Re enters the case as the tutorials' READMEs say: u_max = Re nu / width,
 # Poiseuille bodyForce = 8 nu u_max / width^2, Couette wallVelocity = u_max, and the tutorial's
 # sound-speed rule c0 = max(10 u_max, sqrt(bodyForce width / 0.01)) (Morris et al. 1997), which
 # a c0 variant multiplies. dx 2e-4 (20 particles across). Run length: 160 s (10 x the tutorial's
@@ -46,8 +46,8 @@ reynoldsVariant()   # reynoldsVariant SCENE NAME C0FACTOR APP [EDIT ...]
 
 TIMEOUT=900
 KEEP=1
-for RS in ${REYNOLDS_SCENES:-poiseuille couette}; do
-    RE_LIST="5 20 50 100"
+for RS in ${REYNOLDS_SCENES-poiseuille couette}; do
+    RE_LIST="5 20 50"
     [ "$RS" = couette ] && RE_LIST="5 50"
     [ $QUICK = 1 ] && RE_LIST="5"
     TUTORIAL=$RS
@@ -71,8 +71,10 @@ for RS in ${REYNOLDS_SCENES:-poiseuille couette}; do
 done
 
 # The cures' accuracy cost at the tutorial's own case (Poiseuille Re 5, dx 1e-4, 40 across):
-# the tutorial's 16 s, and 160 s (10 x) for the tutorial settings and the density diffusion.
-if [ $QUICK = 0 ] && [ -z "${REYNOLDS_SCENES:-}" ]; then
+# the tutorial's 16 s, and 160 s (10 x) for the tutorial settings.
+# (when REYNOLDS_SCENES is unset, or with REYNOLDS_COST=1; the 160 s run only with
+# REYNOLDS_LONG=1)
+if [ $QUICK = 0 ] && { [ -z "${REYNOLDS_SCENES+set}" ] || [ "${REYNOLDS_COST:-0}" = 1 ]; }; then
     TUTORIAL=poiseuille
     CSVNAME=cureCostPoiseuille
     echo "scene,sweep,label,edits,endTime,classification,reason,error,wallSeconds" > "$RESULTS/$CSVNAME.csv"
@@ -85,10 +87,50 @@ if [ $QUICK = 0 ] && [ -z "${REYNOLDS_SCENES:-}" ]; then
     APP=poiseuilleStabSPH
     point poiseuille cost zeta1_0.05 "system/sphSchemes:artificialViscosity={ zeta1 0.05; zeta2 0; }"
     point poiseuille cost densityDiffusion0.1 "system/sphSchemes:densityDiffusion=0.1"
-    BASE=("system/controlDict:endTime=160" "system/controlDict:writeInterval=16")
+    if [ "${REYNOLDS_LONG:-0}" = 1 ]; then
+        BASE=("system/controlDict:endTime=160" "system/controlDict:writeInterval=16")
+        APP=poiseuilleSPH
+        point poiseuille long160 tutorial
+    fi
+    unset CSVNAME
+fi
+
+# A background pressure p0 = 0.05 rho0 c0^2 (PHYSICS-NOTES: p0 > 0 keeps internal flows out of
+# the negative pressures where the tensile instability lives), Re 50 and 20, with REYNOLDS_P0=1;
+# rows appended to results/reynoldsPoiseuille.csv.
+if [ $QUICK = 0 ] && [ "${REYNOLDS_P0:-0}" = 1 ]; then
+    TUTORIAL=poiseuille
+    CSVNAME=reynoldsPoiseuille
+    echo "== background pressure, Poiseuille"
     APP=poiseuilleSPH
-    point poiseuille long160 tutorial
-    APP=poiseuilleStabSPH
-    point poiseuille long160 densityDiffusion0.1 "system/sphSchemes:densityDiffusion=0.1"
+    BASE=("constant/channelProperties:dx=2e-4" "system/controlDict:endTime=48" "system/controlDict:writeInterval=16")
+    reynoldsCase poiseuille 50 1
+    point poiseuille p0_0.05rhoc2 50 "${RE_EDITS[@]}" "constant/equationOfState:p0=0.78125"
+    BASE=("constant/channelProperties:dx=2e-4" "system/controlDict:endTime=160" "system/controlDict:writeInterval=16")
+    reynoldsCase poiseuille 20 1
+    point poiseuille p0_0.05rhoc2 20 "${RE_EDITS[@]}" "constant/equationOfState:p0=0.125"
+    unset CSVNAME
+fi
+
+# Couette at Re 50 for the full 160 s (10 x the tutorial's 16 s), with REYNOLDS_COUETTE_LONG=1:
+# does the plane shear flow go unstable too once its walls have been sheared as long as the
+# Poiseuille runs that failed? Row appended to results/reynoldsCouette.csv.
+if [ $QUICK = 0 ] && [ "${REYNOLDS_COUETTE_LONG:-0}" = 1 ]; then
+    TUTORIAL=couette
+    CSVNAME=reynoldsCouette
+    APP=couetteSPH
+    BASE=("constant/channelProperties:dx=2e-4" "system/controlDict:endTime=160" "system/controlDict:writeInterval=16")
+    reynoldsCase couette 50 1
+    point couette tutorial160s 50 "${RE_EDITS[@]}"
+    unset CSVNAME
+fi
+
+# Stronger artificial viscosity, zeta1 0.2, Re 50 and 20, with REYNOLDS_AV=1 (rows appended to
+# results/reynoldsPoiseuille.csv): zeta1 0.05 delayed the Re-50 blow-up the most.
+if [ $QUICK = 0 ] && [ "${REYNOLDS_AV:-0}" = 1 ]; then
+    TUTORIAL=poiseuille
+    CSVNAME=reynoldsPoiseuille
+    RE_LIST="50 20"
+    reynoldsVariant poiseuille zeta1_0.2 1 poiseuilleStabSPH "system/sphSchemes:artificialViscosity={ zeta1 0.2; zeta2 0; }"
     unset CSVNAME
 fi
