@@ -67,6 +67,10 @@ for RS in ${REYNOLDS_SCENES-poiseuille couette}; do
             "$RS: Reynolds number per variant (dx 2e-4; 160 s to Re 20, 48 s above)" 2> /dev/null ||
             echo "run: map failed for $CSVNAME" >&2
     fi
+    # the smoke version: every variant must have run (1 s at Re 5 is stable for all of them)
+    if [ $QUICK = 1 ] && grep -v '^scene,' "$RESULTS/$CSVNAME.csv" | grep -qv ',stable,'; then
+        echo "run: a quick Reynolds point of $RS is not stable" >&2; STATUS=1
+    fi
     unset CSVNAME
 done
 
