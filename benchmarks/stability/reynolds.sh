@@ -138,3 +138,16 @@ if [ $QUICK = 0 ] && [ "${REYNOLDS_AV:-0}" = 1 ]; then
     reynoldsVariant poiseuille zeta1_0.2 1 poiseuilleStabSPH "system/sphSchemes:artificialViscosity={ zeta1 0.2; zeta2 0; }"
     unset CSVNAME
 fi
+
+# The tutorial settings at the tutorial's own resolution dx 1e-4, Re 50 over 48 s, with
+# REYNOLDS_FINE=1 (row appended to results/reynoldsPoiseuille.csv): is the onset strain the
+# same as at dx 2e-4?
+if [ $QUICK = 0 ] && [ "${REYNOLDS_FINE:-0}" = 1 ]; then
+    TUTORIAL=poiseuille
+    CSVNAME=reynoldsPoiseuille
+    APP=poiseuilleSPH
+    BASE=("system/controlDict:endTime=48" "system/controlDict:writeInterval=16")
+    reynoldsCase poiseuille 50 1
+    point poiseuille tutorial_dx1e-4 50 "${RE_EDITS[@]}"
+    unset CSVNAME
+fi
