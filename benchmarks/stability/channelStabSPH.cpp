@@ -2,9 +2,10 @@
 // built twice (couetteStabSPH, poiseuilleStabSPH). The same setup (runChannelFlow) and the same
 // terms as the tutorial applications, plus two optional library terms the tutorial Models do
 // not list, so that their effect on the high-Reynolds channel instability (seed paper §5.1) can
-// be measured:  artificialViscosity { zeta1 ..; zeta2 ..; }  (seed eqs. 16-17) and
-// densityDiffusion delta  (Molteni & Colagrossi 2009). With both absent (or off / 0) the
-// program computes what the tutorial application computes.
+// be measured:  artificialViscosity { zeta1 ..; zeta2 ..; }  (seed eqs. 16-17),
+// densityDiffusion delta  (Molteni & Colagrossi 2009), artificialStress { xi ..; n ..; }
+// (seed eqs. 18-21) and xsph epsilon (seed eq. 22). With all absent (or off / 0) the program
+// computes what the tutorial application computes.
 #include "sph/boundary/GhostWalls.hpp"
 #include "sph/eos/Tait.hpp"
 #include "sph/integrators/IntegratorChoice.hpp"
@@ -12,6 +13,7 @@
 #include "sph/integrators/PredictorCorrector.hpp"
 #include "sph/kernels/CubicSpline.hpp"
 #include "sph/setups/RunChannelFlow.hpp"
+#include "sph/terms/ArtificialStress.hpp"
 #include "sph/terms/ArtificialViscosity.hpp"
 #include "sph/terms/BodyForce.hpp"
 #include "sph/terms/ContinuityEquation.hpp"
@@ -19,6 +21,7 @@
 #include "sph/terms/MorrisViscosity.hpp"
 #include "sph/terms/PressureGradient.hpp"
 #include "sph/terms/TermList.hpp"
+#include "sph/terms/XsphCorrection.hpp"
 
 struct ChannelStabModel
 {
@@ -31,13 +34,17 @@ struct ChannelStabModel
                                        sph::terms::PressureGradient,
                                        sph::terms::MorrisViscosity,
                                        sph::terms::ArtificialViscosity,
+                                       sph::terms::ArtificialStress,
+                                       sph::terms::XsphCorrection,
                                        sph::terms::BodyForce<dim>>;
 #else
     using Terms = sph::terms::TermList<sph::terms::ContinuityEquation,
                                        sph::terms::DensityDiffusion,
                                        sph::terms::PressureGradient,
                                        sph::terms::MorrisViscosity,
-                                       sph::terms::ArtificialViscosity>;
+                                       sph::terms::ArtificialViscosity,
+                                       sph::terms::ArtificialStress,
+                                       sph::terms::XsphCorrection>;
 #endif
     using Boundary = sph::boundary::GhostWalls<dim>;
     using Integrator = sph::integrators::IntegratorChoice<sph::integrators::PredictorCorrector<dim>,
