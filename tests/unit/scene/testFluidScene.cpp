@@ -194,8 +194,8 @@ BOOST_AUTO_TEST_CASE(cornerGetsTheDoubleReflection)
 }
 
 // The log's "Memory" line (MemoryUse): every field the scene allocates is counted, at its
-// capacity, and a Model without XSPH stores no XSPH rate (24 bytes of rates a particle in 2D,
-// not 40: "each scene pays only for the physics it uses", issue 6).
+// capacity, and a Model without XSPH stores no XSPH rate (32 bytes of rates a particle in 2D,
+// not 48: "each scene pays only for the physics it uses", issue 6).
 BOOST_AUTO_TEST_CASE(memoryUseCountsEveryFieldTheSceneAllocates)
 {
     auto scene = randomCloud(5);
