@@ -311,7 +311,6 @@ private:
         return file;
     }
 
-    // The state before the step about to be taken, for the blow-up report.
     // After the first step, when every buffer has its size: the bytes per particle of each
     // field the scene, its integrator and the blow-up guard's last good copy hold.
     void logMemory()
@@ -325,6 +324,7 @@ private:
         log_ << "Memory  : " << describeMemory(use, scene_.particles().realCount()) << "\n";
     }
 
+    // The state before the step about to be taken, for the blow-up report.
     void keepLastGood()
     {
         lastGood_.particles.copyRealFrom(scene_.particles());
