@@ -8,7 +8,6 @@
 #include <cstddef>
 #include <cstdio>
 #include <string>
-#include <utility>
 #include <vector>
 
 namespace sph
@@ -30,10 +29,6 @@ struct MemoryGroup
     void add(const std::string& field, const std::vector<T>& v)
     {
         if (v.capacity() > 0) fields.push_back({field, v.capacity() * sizeof(T)});
-    }
-    void append(const MemoryGroup& other)
-    {
-        fields.insert(fields.end(), other.fields.begin(), other.fields.end());
     }
     std::size_t bytes() const
     {

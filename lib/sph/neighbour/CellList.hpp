@@ -78,6 +78,16 @@ public:
     const std::array<int, Dim>& cellsPerAxis() const { return cells_; }
     std::size_t cellStart(std::size_t c) const { return cellStart_[c]; }
     const std::vector<std::size_t>& sortedIndex() const { return sorted_; }
+
+    MemoryGroup memoryUse() const
+    {
+        MemoryGroup g{"cells", {}};
+        g.add("cellStart", cellStart_);
+        g.add("cellOf", cellOf_);
+        g.add("sorted", sorted_);
+        return g;
+    }
+
     std::size_t cellOf(std::size_t i) const { return cellOf_[i]; }
 
     // Call f(neighbourCell) for every distinct cell adjacent to (or equal to) cell c.
@@ -261,17 +271,6 @@ private:
         return ijk;
     }
 
-public:
-    MemoryGroup memoryUse() const
-    {
-        MemoryGroup g{"cells", {}};
-        g.add("cellStart", cellStart_);
-        g.add("cellOf", cellOf_);
-        g.add("sorted", sorted_);
-        return g;
-    }
-
-private:
     Domain<Dim> domain_;
     std::array<int, Dim> cells_{};
     Vec<Dim> origin_ = Vec<Dim>::Zero();

@@ -86,7 +86,6 @@ public:
         realCount_ = x.size();
     }
 
-    // Copy the real particles of 'other' into this set, reusing its storage (no ghosts).
     // The fields as allocated (ghost slots included), for the "Memory" line of the log.
     MemoryGroup memoryUse(const std::string& group = "particles") const
     {
@@ -103,6 +102,7 @@ public:
         return g;
     }
 
+    // Copy the real particles of 'other' into this set, reusing its storage (no ghosts).
     void copyRealFrom(const ParticleSet& other)
     {
         const std::size_t n = other.realCount_;

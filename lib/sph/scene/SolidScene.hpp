@@ -164,6 +164,7 @@ public:
     const ParticleSet<Dim>& particles() const { return particles_; }
     const std::vector<SceneRates>& rates() const { return rates_; }
     std::vector<Tensor<Dim>>& deviatoricStress() { return S_; }
+    const std::vector<Tensor<Dim>>& deviatoricStress() const { return S_; }
     // The scene's per-particle storage, for the log's "Memory" line.
     MemoryUse memoryUse() const
     {
@@ -177,7 +178,6 @@ public:
         rates.add("dvdt,drhodt,xsph,gradV,gradVNormalisation,dSdt", rates_);
         return {particles_.memoryUse(), solid, rates, cells_.memoryUse()};
     }
-    const std::vector<Tensor<Dim>>& deviatoricStress() const { return S_; }
     Vec<Dim> positionRate(std::size_t i) const
     {
         if constexpr (hasXsph) return particles_.v[i] + rates_[i].xsph;
