@@ -1,14 +1,18 @@
 // PeriodicHillModel: the physics periodicHillSPH is compiled with (seed paper §2.1, §3, §4.2, §5):
-// cubic B-spline kernel, Tait equation of state with a background pressure (internal flow),
-// continuity (3), pressure (5), Morris viscosity (6), artificial viscosity (16-17), XSPH (22)
-// and the density diffusion of Molteni & Colagrossi (2009) as optional stabilisers (on or off
-// per case in system/sphSchemes; density diffusion, not in the seed, damps the acoustic noise
-// of the start without the shear viscosity artificial viscosity adds), the controlled body force
-// that drives the flow, fixed boundary particles on the curved hill wall and the flat top
-// (§4.2), predictor-corrector time integration, and the fluid artificial stress (18, 19, 21)
-// for the tension over the crest where the pressure dips below zero without a background
-// pressure (a background pressure keeps the fluid out of tension but, measured, makes the
-// particle lattice resist shear: validation/periodicHill/README.md).
+// cubic B-spline kernel, Tait equation of state, continuity (3), pressure (5), Morris viscosity
+// (6), the controlled body force that drives the flow, fixed boundary particles on the curved
+// hill wall and the flat top (§4.2), predictor-corrector (§4) or leapfrog time integration, and
+// as optional terms (on or off per case in system/sphSchemes):
+//  - the transport velocity of Adami, Hu & Adams (2013), on in the tutorial: a background
+//    pressure that acts on the particles' motion only keeps them evenly spaced and off the walls
+//    where the flow's pressure is negative (over the crest). A background pressure in the
+//    equation of state did the same but made the particle lattice resist shear, which shortened
+//    the recirculation bubble by a third (validation/periodicHill/README.md);
+//  - the density diffusion of Molteni & Colagrossi (2009), not in the seed: it damps the
+//    acoustic noise of the start without the shear viscosity artificial viscosity adds;
+//  - artificial viscosity (16-17), the fluid artificial stress (18, 19, 21) and XSPH (22): off in
+//    the tutorial (before the transport velocity, the artificial stress in wall pairs held the
+//    fluid off the crest's wall).
 #pragma once
 
 #include "sph/boundary/BoundaryParticles.hpp"
@@ -25,6 +29,7 @@
 #include "sph/terms/MorrisViscosity.hpp"
 #include "sph/terms/PressureGradient.hpp"
 #include "sph/terms/TermList.hpp"
+#include "sph/terms/TransportVelocity.hpp"
 #include "sph/terms/XsphCorrection.hpp"
 
 struct PeriodicHillModel
@@ -39,6 +44,7 @@ struct PeriodicHillModel
                                        sph::terms::ArtificialViscosity,
                                        sph::terms::ArtificialStress,
                                        sph::terms::XsphCorrection,
+                                       sph::terms::TransportVelocity,
                                        sph::terms::BodyForce<dim>>;
     using Boundary = sph::boundary::BoundaryParticles<dim>;
     // timeIntegration predictorCorrector (seed §4, the default) or leapfrog (one evaluation a step)

@@ -4,7 +4,8 @@
 // not list, so that their effect on the high-Reynolds channel instability (seed paper §5.1) can
 // be measured:  artificialViscosity { zeta1 ..; zeta2 ..; }  (seed eqs. 16-17),
 // densityDiffusion delta  (Molteni & Colagrossi 2009), artificialStress { xi ..; n ..; }
-// (seed eqs. 18-21) and xsph epsilon (seed eq. 22). With all absent (or off / 0) the program
+// (seed eqs. 18-21), xsph epsilon (seed eq. 22) and transportVelocity { backgroundPressure ..; }
+// (Adami, Hu & Adams 2013). With all absent (or off / 0) the program
 // computes what the tutorial application computes.
 #include "sph/boundary/GhostWalls.hpp"
 #include "sph/eos/Tait.hpp"
@@ -21,6 +22,7 @@
 #include "sph/terms/MorrisViscosity.hpp"
 #include "sph/terms/PressureGradient.hpp"
 #include "sph/terms/TermList.hpp"
+#include "sph/terms/TransportVelocity.hpp"
 #include "sph/terms/XsphCorrection.hpp"
 
 struct ChannelStabModel
@@ -36,6 +38,7 @@ struct ChannelStabModel
                                        sph::terms::ArtificialViscosity,
                                        sph::terms::ArtificialStress,
                                        sph::terms::XsphCorrection,
+                                       sph::terms::TransportVelocity,
                                        sph::terms::BodyForce<dim>>;
 #else
     using Terms = sph::terms::TermList<sph::terms::ContinuityEquation,
@@ -44,7 +47,8 @@ struct ChannelStabModel
                                        sph::terms::MorrisViscosity,
                                        sph::terms::ArtificialViscosity,
                                        sph::terms::ArtificialStress,
-                                       sph::terms::XsphCorrection>;
+                                       sph::terms::XsphCorrection,
+                                       sph::terms::TransportVelocity>;
 #endif
     using Boundary = sph::boundary::GhostWalls<dim>;
     using Integrator = sph::integrators::IntegratorChoice<sph::integrators::PredictorCorrector<dim>,

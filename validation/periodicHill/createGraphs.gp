@@ -32,6 +32,7 @@ plot "reference/openfoam/results/wall_Re".Re."_200x100.csv" using 1:2 every ::1 
      0 with lines lc rgb "gray" notitle
 set terminal pngcairo size 900,560 font ",11"
 set output R."/history_Re".Re.".png"
+set autoscale x   # the whole run (the plots above fix x to the channel)
 set title "Periodic hill, Re_h = ".Re.", h/".last.": steady state"
 set xlabel "t U_b / h"
 set ylabel "crest bulk velocity / U_b"

@@ -4,7 +4,7 @@
 // DualSPHysics' Verlet and symplectic schemes are of the same family). For phi = (v, rho) with
 // rates F and x with rate v (+ XSPH):
 //   kick       phi^{n+1/2} = phi^n + dt/2 F^n
-//   drift      x^{n+1}     = x^n + dt (v^{n+1/2} + xsph^n)
+//   drift      x^{n+1}     = x^n + dt (v^{n+1/2} + xsph^n [+ dt/2 a_b^n, TransportVelocity])
 //   predict    phi*        = phi^{n+1/2} + dt/2 F^n        (the rates' velocity and density)
 //   evaluate   F^{n+1}     = F(x^{n+1}, phi*)
 //   kick       phi^{n+1}   = phi^{n+1/2} + dt/2 F^{n+1}
@@ -25,6 +25,7 @@
 
 #include "sph/core/MemoryUse.hpp"
 #include "sph/core/Types.hpp"
+#include "sph/integrators/StepAnnouncement.hpp"
 #include "sph/io/Checkpoint.hpp"
 
 #include <cstddef>
@@ -44,6 +45,7 @@ public:
     template <class Scene>
     void step(Scene& scene, Real time, Real dt)
     {
+        announceStep(scene, dt);
         auto& ps = scene.particles();
         const std::size_t n = ps.realCount();
         if (!primed_ || scene.rates().size() != n) scene.computeRates(time);
@@ -113,6 +115,14 @@ public:
                 for (int k = 0; k < Dim; ++k) x.push_back(r.xsph[k]);
             s["leapfrog.xsph"] = std::move(x);
         }
+        if constexpr (Scene::hasTransport)
+        {
+            std::vector<double> b;
+            b.reserve(Dim * F.size());
+            for (const auto& r : F)
+                for (int k = 0; k < Dim; ++k) b.push_back(r.transport[k]);
+            s["leapfrog.transport"] = std::move(b);
+        }
         return s;
     }
 
@@ -138,6 +148,15 @@ public:
             const auto& x = c.get("leapfrog.xsph", Dim * n);
             for (std::size_t i = 0; i < n; ++i)
                 for (int k = 0; k < Dim; ++k) F[i].xsph[k] = x[Dim * i + k];
+        }
+        if constexpr (Scene::hasTransport)
+        {
+            // A checkpoint from a run with the term off has none: a_b^n = 0.
+            const bool saved = c.has("leapfrog.transport");
+            const std::vector<double> none;
+            const auto& b = saved ? c.get("leapfrog.transport", Dim * n) : none;
+            for (std::size_t i = 0; i < n; ++i)
+                for (int k = 0; k < Dim; ++k) F[i].transport[k] = saved ? b[Dim * i + k] : 0.0;
         }
         primed_ = true;
     }

@@ -17,6 +17,7 @@
 
 #include "sph/core/MemoryUse.hpp"
 #include "sph/core/Types.hpp"
+#include "sph/integrators/StepAnnouncement.hpp"
 
 #include <type_traits>
 #include <utility>
@@ -44,6 +45,7 @@ public:
     template <class Scene>
     void step(Scene& scene, Real time, Real dt)
     {
+        announceStep(scene, dt);
         auto& ps = scene.particles();
         const std::size_t n = ps.realCount();
         x0_.assign(ps.x.begin(), ps.x.begin() + n);

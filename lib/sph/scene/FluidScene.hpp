@@ -21,6 +21,7 @@
 #include "sph/terms/FieldView.hpp"
 #include "sph/terms/MorrisViscosity.hpp"
 #include "sph/terms/PairGeometry.hpp"
+#include "sph/terms/TransportVelocity.hpp"
 #include "sph/terms/XsphCorrection.hpp"
 
 #include <algorithm>
@@ -45,8 +46,12 @@ public:
     using Boundary = typename Model::Boundary;
     // Scenes whose Model lists XSPH also store its velocity correction per particle.
     static constexpr bool hasXsph = Terms::template has<terms::XsphCorrection>();
-    using SceneRates =
-        std::conditional_t<hasXsph, terms::RatesWithXsph<Dim>, terms::Rates<Dim>>;
+    // ... and those that list the transport-velocity correction its acceleration a_b.
+    static constexpr bool hasTransport = Terms::template has<terms::TransportVelocity>();
+    static_assert(!hasTransport || hasXsph, "RatesWithTransport extends RatesWithXsph");
+    using SceneRates = std::conditional_t<
+        hasTransport, terms::RatesWithTransport<Dim>,
+        std::conditional_t<hasXsph, terms::RatesWithXsph<Dim>, terms::Rates<Dim>>>;
 
     FluidScene(ParticleSet<Dim> particles, Domain<Dim> domain, Kernel kernel, Eos eos,
                Terms terms, Boundary boundary)
@@ -69,9 +74,10 @@ public:
         updatePressure();
         boundary_.update(particles_, kernel_.support());
         cells_.build(particles_.x, particles_.size(), domain_, kernel_.support());
+        terms::FieldView<Dim> f(particles_);
+        if constexpr (hasTransport)
+            if (transportActive()) f.transportOffset = updateTransportOffset();
         rates_.resize(particles_.realCount());
-
-        const terms::FieldView<Dim> f(particles_);
         const std::size_t nReal = particles_.realCount();
         const Real support2 = kernel_.support() * kernel_.support();
         const auto& sorted = cells_.sortedIndex();
@@ -153,15 +159,26 @@ public:
     MemoryUse memoryUse() const
     {
         MemoryGroup rates{"rates", {}};
-        rates.add(hasXsph ? "dvdt,drhodt,xsph" : "dvdt,drhodt", rates_);
+        rates.add(hasTransport ? "dvdt,drhodt,xsph,transport"
+                               : (hasXsph ? "dvdt,drhodt,xsph" : "dvdt,drhodt"),
+                  rates_);
+        if (!transportOffset_.empty()) rates.add("transportOffset", transportOffset_);
         return {particles_.memoryUse(), rates, cells_.memoryUse()};
     }
-    // dr/dt: the velocity, plus the XSPH correction where the Model lists it (seed eq. 22).
+    // dr/dt: the velocity, plus the XSPH correction where the Model lists it (seed eq. 22),
+    // plus the transport velocity's offset dt/2 a_b where it does (TransportVelocity).
     Vec<Dim> positionRate(std::size_t i) const
     {
-        if constexpr (hasXsph) return particles_.v[i] + rates_[i].xsph;
+        if constexpr (hasTransport)
+            return particles_.v[i] + rates_[i].xsph + (0.5 * stepDt_) * rates_[i].transport;
+        else if constexpr (hasXsph) return particles_.v[i] + rates_[i].xsph;
         else return particles_.v[i];
     }
+    // The integrator announces each step's dt before it moves the particles: the transport
+    // velocity's offset is dt/2 a_b (Adami et al. 2013's half-step kick of the transport velocity).
+    void beginStep(Real dt) { stepDt_ = dt; }
+    // v~ - v of every particle and ghost at the last evaluation (empty with the term off).
+    const std::vector<Vec<Dim>>& transportOffset() const { return transportOffset_; }
     bool movesParticle(std::size_t i) const
     {
         return particles_.type[i] == static_cast<int>(ParticleType::Fluid);
@@ -195,6 +212,36 @@ public:
     void evolveInterfaceDensity(bool evolve) { interfaceEvolves_ = evolve; }
 
 private:
+    bool transportActive() const
+    {
+        if constexpr (hasTransport) return terms_.template get<terms::TransportVelocity>().active();
+        else return false;
+    }
+
+    // v~ - v = dt/2 a_b of every particle as the last evaluation left it (the offset the step
+    // moved the particles with), for ContinuityEquation: 0 for boundary particles, which do not
+    // move; a ghost's is its source's mirrored (the components across the walls it was
+    // reflected in reversed, as the ghost's kinematic velocity), since the mirror image moves
+    // with its source. Copied out of the rates because the loop overwrites those while it reads
+    // neighbours.
+    const Vec<Dim>* updateTransportOffset()
+    {
+        const std::size_t n = particles_.size(), nReal = particles_.realCount();
+        const std::size_t nRated = std::min(rates_.size(), nReal);
+        transportOffset_.assign(n, Vec<Dim>::Zero());
+        for (std::size_t i = 0; i < nRated; ++i)
+            if (movesParticle(i)) transportOffset_[i] = (0.5 * stepDt_) * rates_[i].transport;
+        for (std::size_t g = nReal; g < n; ++g)
+        {
+            const auto source = static_cast<std::size_t>(-1 - particles_.id[g]);
+            for (int a = 0; a < Dim; ++a)
+                transportOffset_[g][a] = particles_.x[g][a] == particles_.x[source][a]
+                                             ? transportOffset_[source][a]
+                                             : -transportOffset_[source][a];
+        }
+        return transportOffset_.data();
+    }
+
     // Pressure from density. A wall particle can push but never pull: its pressure is not
     // allowed below p0. Otherwise a wall layer that fluid drains away from (density below rho0 by
     // continuity) attracts the fluid and a film stays glued to the wall (seen in the dam break;
@@ -222,6 +269,8 @@ private:
     using Cells = CellList<Dim, 2>;
     Cells cells_;
     std::vector<SceneRates> rates_;
+    std::vector<Vec<Dim>> transportOffset_;  // empty unless the transport velocity is on
+    Real stepDt_ = 0;
     bool wallSuction_ = false;
     bool interfaceEvolves_ = false;
 };

@@ -10,6 +10,7 @@
 #include "sph/terms/DensityDiffusion.hpp"
 #include "sph/terms/MorrisViscosity.hpp"
 #include "sph/terms/SolidArtificialStress.hpp"
+#include "sph/terms/TransportVelocity.hpp"
 #include "sph/terms/VelocityGradient.hpp"
 #include "sph/terms/XsphCorrection.hpp"
 
@@ -25,7 +26,7 @@ inline const std::vector<std::string>& sphSchemesKeywords()
         "timeIntegration", "artificialViscosity",  "artificialStress", "xsph",
         "reorderInterval", "densityBand",         "densityDiffusion",
         "ghostVelocity",   "noSlip",               "interfaceDensity",
-        "velocityGradient"};
+        "velocityGradient", "transportVelocity"};
     return keys;
 }
 
@@ -49,6 +50,8 @@ void checkModelSchemes(const io::Dictionary& schemes, const std::string& program
         checkTermAbsent(schemes, program, "artificialStress");
     if constexpr (!Model::Terms::template has<terms::XsphCorrection>())
         checkTermAbsent(schemes, program, "xsph");
+    if constexpr (!Model::Terms::template has<terms::TransportVelocity>())
+        checkTermAbsent(schemes, program, "transportVelocity");
     if constexpr (!Model::Terms::template has<terms::VelocityGradient>())
         if (schemes.found("velocityGradient"))
             schemes.fatal("velocityGradient", program + " has no velocity gradient (it is not an "

@@ -48,6 +48,7 @@ public:
     using Boundary = typename Model::Boundary;
     using SceneRates = terms::SolidRates<Dim>;
     static constexpr bool hasXsph = Terms::template has<terms::XsphCorrection>();
+    static constexpr bool hasTransport = false;  // particles move with v (+ XSPH)
     static constexpr bool hasArtificialStress =
         Terms::template has<terms::SolidArtificialStress>();
 

@@ -19,8 +19,10 @@
 //
 // A scene whose walls are always wetted and whose pressure dips below zero along them (the
 // periodic hill's crest, p0 = 0) may keep the term in wall pairs, 'boundaryPairs on': there it
-// is the repulsion that holds the fluid off the wall where the pressure cannot (without it the
-// hill's fluid particles crossed the crest's wall within 1-3 flow times at h/10, h/15, h/20).
+// is a repulsion that holds the fluid off the wall where the pressure cannot (without it, and
+// without the transport velocity, the hill's fluid particles crossed the crest's wall within 1-3
+// flow times at h/10, h/15, h/20). The hill's tutorial now uses the transport velocity for this
+// (TransportVelocity.hpp), which keeps the recirculation bubble its length.
 //
 // Usage (system/sphSchemes):  artificialStress { xi 0.3; n 4; }    // or: off
 //                             artificialStress { xi 0.3; n 4; boundaryPairs on; } // default off

@@ -20,6 +20,9 @@ struct FieldView
     std::size_t realCount;
     const Vec<Dim>* ghostViscousVelocity;
     const Real* wallDistance;  // nullptr unless the scene's walls provide it
+    // v~ - v of every particle (ghosts and walls: 0) where the scene moves its particles with a
+    // transport velocity (TransportVelocity), else nullptr.
+    const Vec<Dim>* transportOffset = nullptr;
 
     explicit FieldView(const ParticleSet<Dim>& ps)
         : x(ps.x.data()), v(ps.v.data()), rho(ps.rho.data()), p(ps.p.data()), m(ps.m.data()),

@@ -33,6 +33,16 @@ struct RatesWithXsph : Rates<Dim>
     Vec<Dim> xsph = Vec<Dim>::Zero();   // epsilon sum_j 2 m_j (v_j - v_i) / (rho_i + rho_j) W_ij
 };
 
+// Rates of a scene whose Model lists the transport-velocity correction (TransportVelocity): also
+// its background-pressure acceleration a_b, from which the particle's transport velocity
+// v + dt/2 a_b is made. It extends the XSPH rates (the only Model that lists it, the periodic
+// hill, lists XSPH too), so the scene's rates type stays one of four.
+template <int Dim>
+struct RatesWithTransport : RatesWithXsph<Dim>
+{
+    Vec<Dim> transport = Vec<Dim>::Zero();  // - (p_b / m_i) sum_j (V_i^2 + V_j^2) grad_i W_ij
+};
+
 // Rates of an elastic-solid scene (SolidScene): besides dv/dt, drho/dt and the XSPH correction,
 // the SPH velocity gradient (grad v)^{ab} = dv^a/dx^b summed by VelocityGradient, and the
 // deviatoric stress rate dS/dt that HookeJaumannRate derives from it.

@@ -15,6 +15,7 @@ struct Oscillator
 {
     static constexpr int Dim = 1;
     static constexpr bool hasXsph = false;
+    static constexpr bool hasTransport = false;
     double omega2 = 4.0;
     int evaluations = 0;
     ParticleSet<1> ps;
