@@ -38,8 +38,10 @@ struct TransportModel
 constexpr double dx = 1e-3, h = 1.3e-3, rho0 = 1000.0, c0 = 10.0, pb = rho0 * c0 * c0;
 constexpr int nx = 20, ny = 16;
 
-// An even lattice in a doubly periodic box; 'jitter' displaces every particle at random.
-FluidScene<TransportModel> lattice(double jitter, unsigned seed = 1)
+// An even lattice in a periodic box (between ghost walls across y if 'walls' are given);
+// 'jitter' displaces every particle at random.
+FluidScene<TransportModel> lattice(double jitter, unsigned seed = 1,
+                                   std::vector<boundary::PlaneWall<2>> walls = {})
 {
     std::mt19937 gen(seed);
     std::uniform_real_distribution<double> u(-jitter * dx, jitter * dx);
@@ -50,13 +52,13 @@ FluidScene<TransportModel> lattice(double jitter, unsigned seed = 1)
                        rho0, rho0 * dx * dx, ParticleType::Fluid);
     Domain<2> d;
     d.upper = Vec<2>(nx * dx, ny * dx);
-    d.periodic = {true, true};
+    d.periodic = {true, walls.empty()};
     for (auto& x : ps.x) d.wrap(x);
     return FluidScene<TransportModel>(
         std::move(ps), d, kernels::CubicSpline<2>(h), eos::Tait(rho0, c0, 7.0, 0.0),
         TransportModel::Terms(terms::ContinuityEquation{}, terms::XsphCorrection(0.0),
                               terms::TransportVelocity(pb)),
-        boundary::GhostWalls<2>(std::vector<boundary::PlaneWall<2>>{}));
+        boundary::GhostWalls<2>(std::move(walls)));
 }
 
 // |a_b| of a particle whose neighbour sum is off by one neighbour's share: the scale of the term.
@@ -108,18 +110,33 @@ BOOST_AUTO_TEST_CASE(particlesRelaxTowardsEvenSpacingWithoutMomentum)
     for (const auto& v : scene.particles().v) BOOST_TEST(v.norm() == 0.0);
 }
 
-BOOST_AUTO_TEST_CASE(continuityTakesTheTransportVelocity)
+namespace
+{
+// Two fluid particles within each other's support, with velocities, densities, masses and
+// transport offsets all different, for the pair sums written out by hand.
+struct TwoParticles
 {
     ParticleSet<2> ps;
-    ps.addReal(Vec<2>(0, 0), Vec<2>(0.1, -0.2), 1000.0, 1.0, ParticleType::Fluid);
-    ps.addReal(Vec<2>(0.6 * dx, 0.8 * dx), Vec<2>(-0.3, 0.05), 1010.0, 1.2, ParticleType::Fluid);
-    const std::vector<Vec<2>> offset{Vec<2>(0.01, 0.02), Vec<2>(-0.03, 0.04)};
-    kernels::CubicSpline<2> W(h);
+    std::vector<Vec<2>> offset{Vec<2>(0.01, 0.02), Vec<2>(-0.03, 0.04)};
     terms::PairGeometry<2> g;
-    g.rij = ps.x[0] - ps.x[1];
-    g.r2 = g.rij.squaredNorm();
-    g.r = std::sqrt(g.r2);
-    g.gradW = W.gradient(g.rij, g.r);
+
+    TwoParticles()
+    {
+        ps.addReal(Vec<2>(0, 0), Vec<2>(0.1, -0.2), 1000.0, 1.0, ParticleType::Fluid);
+        ps.addReal(Vec<2>(0.6 * dx, 0.8 * dx), Vec<2>(-0.3, 0.05), 1010.0, 1.2, ParticleType::Fluid);
+        const kernels::CubicSpline<2> W(h);
+        g.rij = ps.x[0] - ps.x[1];
+        g.r2 = g.rij.squaredNorm();
+        g.r = std::sqrt(g.r2);
+        g.gradW = W.gradient(g.rij, g.r);
+    }
+};
+} // namespace
+
+BOOST_AUTO_TEST_CASE(continuityTakesTheTransportVelocity)
+{
+    TwoParticles two;
+    const auto& [ps, offset, g] = two;
     terms::FieldView<2> f(ps);
     terms::Rates<2> plain, transported;
     terms::ContinuityEquation{}.pair(f, 0, 1, g, plain);
@@ -184,23 +201,7 @@ BOOST_AUTO_TEST_CASE(dictionaryEntryIsCheckedAndOffByDefault)
 // in a Poiseuille channel at Re 5 the density fell by 5% and left the density band.)
 BOOST_AUTO_TEST_CASE(ghostsMirrorTheTransportOffset)
 {
-    std::mt19937 gen(3);
-    std::uniform_real_distribution<double> u(-0.2 * dx, 0.2 * dx);
-    ParticleSet<2> ps;
-    for (int j = 0; j < ny; ++j)
-        for (int i = 0; i < nx; ++i)
-            ps.addReal(Vec<2>((i + 0.5) * dx + u(gen), (j + 0.5) * dx + u(gen)), Vec<2>::Zero(),
-                       rho0, rho0 * dx * dx, ParticleType::Fluid);
-    Domain<2> d;
-    d.upper = Vec<2>(nx * dx, ny * dx);
-    d.periodic = {true, false};
-    for (auto& x : ps.x) d.wrap(x);
-    boundary::GhostWalls<2> walls({{1, 0.0, +1, Vec<2>::Zero()}, {1, ny * dx, -1, Vec<2>::Zero()}});
-    FluidScene<TransportModel> scene(
-        std::move(ps), d, kernels::CubicSpline<2>(h), eos::Tait(rho0, c0, 7.0, 0.0),
-        TransportModel::Terms(terms::ContinuityEquation{}, terms::XsphCorrection(0.0),
-                              terms::TransportVelocity(pb)),
-        walls);
+    auto scene = lattice(0.2, 3, {{1, 0.0, +1, Vec<2>::Zero()}, {1, ny * dx, -1, Vec<2>::Zero()}});
     const double dt = 0.25 * h / c0;
     scene.beginStep(dt);
     scene.computeRates(0.0);  // a_b
@@ -226,16 +227,8 @@ BOOST_AUTO_TEST_CASE(ghostsMirrorTheTransportOffset)
 // acceleration (1/m_i) (V_i^2 + V_j^2) 1/2 (A_i + A_j) . grad_i W_ij, A = rho v (v~ - v).
 BOOST_AUTO_TEST_CASE(pairSumsWrittenOut)
 {
-    ParticleSet<2> ps;
-    ps.addReal(Vec<2>(0, 0), Vec<2>(0.1, -0.2), 1000.0, 1.0, ParticleType::Fluid);
-    ps.addReal(Vec<2>(0.6 * dx, 0.8 * dx), Vec<2>(-0.3, 0.05), 1010.0, 1.2, ParticleType::Fluid);
-    const std::vector<Vec<2>> offset{Vec<2>(0.01, 0.02), Vec<2>(-0.03, 0.04)};
-    kernels::CubicSpline<2> W(h);
-    terms::PairGeometry<2> g;
-    g.rij = ps.x[0] - ps.x[1];
-    g.r2 = g.rij.squaredNorm();
-    g.r = std::sqrt(g.r2);
-    g.gradW = W.gradient(g.rij, g.r);
+    TwoParticles two;
+    const auto& [ps, offset, g] = two;
     terms::FieldView<2> f(ps);
     f.transportOffset = offset.data();
     const double Vi = 1.0 / 1000.0, Vj = 1.2 / 1010.0, weight = (Vi * Vi + Vj * Vj) / 1.0;
