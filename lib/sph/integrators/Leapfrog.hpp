@@ -97,32 +97,15 @@ public:
         io::StateMap s;
         if (!primed_) return s;
         const auto& F = scene.rates();
-        std::vector<double> a, d;
-        a.reserve(Dim * F.size());
+        std::vector<double> d;
         d.reserve(F.size());
-        for (const auto& r : F)
-        {
-            for (int k = 0; k < Dim; ++k) a.push_back(r.dvdt[k]);
-            d.push_back(r.drhodt);
-        }
-        s["leapfrog.dvdt"] = std::move(a);
+        for (const auto& r : F) d.push_back(r.drhodt);
+        s["leapfrog.dvdt"] = flatten(F, [](auto& r) -> auto& { return r.dvdt; });
         s["leapfrog.drhodt"] = std::move(d);
         if constexpr (Scene::hasXsph)
-        {
-            std::vector<double> x;
-            x.reserve(Dim * F.size());
-            for (const auto& r : F)
-                for (int k = 0; k < Dim; ++k) x.push_back(r.xsph[k]);
-            s["leapfrog.xsph"] = std::move(x);
-        }
+            s["leapfrog.xsph"] = flatten(F, [](auto& r) -> auto& { return r.xsph; });
         if constexpr (Scene::hasTransport)
-        {
-            std::vector<double> b;
-            b.reserve(Dim * F.size());
-            for (const auto& r : F)
-                for (int k = 0; k < Dim; ++k) b.push_back(r.transport[k]);
-            s["leapfrog.transport"] = std::move(b);
-        }
+            s["leapfrog.transport"] = flatten(F, [](auto& r) -> auto& { return r.transport; });
         return s;
     }
 
@@ -134,29 +117,21 @@ public:
         primed_ = false;
         if (!c.has("leapfrog.dvdt")) return;
         const std::size_t n = scene.particles().realCount();
-        const auto& a = c.get("leapfrog.dvdt", Dim * n);
         const auto& d = c.get("leapfrog.drhodt", n);
         auto& F = scene.mutableRates();
         F.resize(n);
-        for (std::size_t i = 0; i < n; ++i)
-        {
-            for (int k = 0; k < Dim; ++k) F[i].dvdt[k] = a[Dim * i + k];
-            F[i].drhodt = d[i];
-        }
+        unflatten(c.get("leapfrog.dvdt", Dim * n), F, [](auto& r) -> auto& { return r.dvdt; });
+        for (std::size_t i = 0; i < n; ++i) F[i].drhodt = d[i];
         if constexpr (Scene::hasXsph)
-        {
-            const auto& x = c.get("leapfrog.xsph", Dim * n);
-            for (std::size_t i = 0; i < n; ++i)
-                for (int k = 0; k < Dim; ++k) F[i].xsph[k] = x[Dim * i + k];
-        }
+            unflatten(c.get("leapfrog.xsph", Dim * n), F, [](auto& r) -> auto& { return r.xsph; });
         if constexpr (Scene::hasTransport)
         {
-            // A checkpoint from a run with the term off has none: a_b^n = 0.
-            const bool saved = c.has("leapfrog.transport");
-            const std::vector<double> none;
-            const auto& b = saved ? c.get("leapfrog.transport", Dim * n) : none;
-            for (std::size_t i = 0; i < n; ++i)
-                for (int k = 0; k < Dim; ++k) F[i].transport[k] = saved ? b[Dim * i + k] : 0.0;
+            // A checkpoint written by a program without the transport velocity has no a_b^n: 0.
+            if (c.has("leapfrog.transport"))
+                unflatten(c.get("leapfrog.transport", Dim * n), F,
+                          [](auto& r) -> auto& { return r.transport; });
+            else
+                for (auto& r : F) r.transport.setZero();
         }
         primed_ = true;
     }
@@ -171,6 +146,24 @@ public:
     }
 
 private:
+    // One vector field of every rate record, its Dim components particle after particle (the
+    // checkpoint's layout), and back.
+    template <class Rates, class Field>
+    static std::vector<double> flatten(const std::vector<Rates>& F, Field field)
+    {
+        std::vector<double> values;
+        values.reserve(Dim * F.size());
+        for (const auto& r : F)
+            for (int k = 0; k < Dim; ++k) values.push_back(field(r)[k]);
+        return values;
+    }
+    template <class Rates, class Field>
+    static void unflatten(const std::vector<double>& values, std::vector<Rates>& F, Field field)
+    {
+        for (std::size_t i = 0; i < F.size(); ++i)
+            for (int k = 0; k < Dim; ++k) field(F[i])[k] = values[Dim * i + k];
+    }
+
     bool primed_ = false;
     std::vector<Vec<Dim>> positionRate_, vHalf_;
     std::vector<Real> rhoHalf_;

@@ -170,7 +170,7 @@ public:
     Vec<Dim> positionRate(std::size_t i) const
     {
         if constexpr (hasTransport)
-            return particles_.v[i] + rates_[i].xsph + (0.5 * stepDt_) * rates_[i].transport;
+            return particles_.v[i] + rates_[i].xsph + transportOffsetOf(i);
         else if constexpr (hasXsph) return particles_.v[i] + rates_[i].xsph;
         else return particles_.v[i];
     }
@@ -212,6 +212,9 @@ public:
     void evolveInterfaceDensity(bool evolve) { interfaceEvolves_ = evolve; }
 
 private:
+    // v~ - v = dt/2 a_b of particle i from its last rates (Adami et al.'s half-step kick).
+    Vec<Dim> transportOffsetOf(std::size_t i) const { return (0.5 * stepDt_) * rates_[i].transport; }
+
     bool transportActive() const
     {
         if constexpr (hasTransport) return terms_.template get<terms::TransportVelocity>().active();
@@ -230,7 +233,7 @@ private:
         const std::size_t nRated = std::min(rates_.size(), nReal);
         transportOffset_.assign(n, Vec<Dim>::Zero());
         for (std::size_t i = 0; i < nRated; ++i)
-            if (movesParticle(i)) transportOffset_[i] = (0.5 * stepDt_) * rates_[i].transport;
+            if (movesParticle(i)) transportOffset_[i] = transportOffsetOf(i);
         for (std::size_t g = nReal; g < n; ++g)
         {
             const auto source = static_cast<std::size_t>(-1 - particles_.id[g]);
