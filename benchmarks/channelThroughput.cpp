@@ -25,6 +25,16 @@ using namespace sph;
 
 namespace
 {
+
+// The seed's Poiseuille physics only: the tutorial's terms (poiseuilleSPH also lists optional
+// terms, off in its tutorial) with mirror-ghost walls, so the figures stay those of the seed's
+// scheme and comparable from stop to stop.
+struct ScalingModel : PoiseuilleModel
+{
+    using Terms = terms::TermList<terms::ContinuityEquation, terms::PressureGradient,
+                                  terms::MorrisViscosity, terms::BodyForce<2>>;
+    using Boundary = boundary::GhostWalls<2>;
+};
 std::vector<int> parseList(const std::string& s)
 {
     std::vector<int> out;
@@ -64,14 +74,14 @@ double runOnce(int N, int steps, std::size_t& particles, std::size_t& ghosts, do
     // A developed parabolic profile, so particles really move and re-sort.
     for (std::size_t i = 0; i < ps.realCount(); ++i)
         ps.v[i][0] = ch.bodyForce[0] / (2 * nu) * ps.x[i][1] * (ch.width - ps.x[i][1]);
-    PoiseuilleModel::Terms terms(terms::ContinuityEquation{}, terms::PressureGradient{},
+    ScalingModel::Terms terms(terms::ContinuityEquation{}, terms::PressureGradient{},
                                  terms::MorrisViscosity(rho0 * nu, h),
                                  terms::BodyForce<2>(ch.bodyForce));
-    FluidScene<PoiseuilleModel> scene(std::move(ps), ch.domain(), kernels::CubicSpline<2>(h),
+    FluidScene<ScalingModel> scene(std::move(ps), ch.domain(), kernels::CubicSpline<2>(h),
                                       eos::Tait(rho0, c0, 7, 0), terms,
                                       ch.walls(boundary::GhostWalls<2>::GhostVelocity::Kinematic));
     scene.sortByCell();
-    PoiseuilleModel::Integrator integrator;
+    ScalingModel::Integrator integrator;
     const double dt = 0.25 * h / (c0 + 0.0125);
     const auto t0 = std::chrono::steady_clock::now();
     for (int s = 0; s < steps; ++s)

@@ -52,7 +52,7 @@ set_tests_properties(fuzzDictionary PROPERTIES LABELS fuzz TIMEOUT 600)
 
 # Smoke: every tutorial for a short physical time (its own dictionaries otherwise unchanged).
 # name:physical time of the smoke run
-foreach(entry couette:0.2 poiseuille:0.2 damBreak:0.002 damBreakClosedTank:0.005
+foreach(entry couette:0.2 poiseuille:0.2 poiseuilleRe50:0.2 damBreak:0.002 damBreakClosedTank:0.005
               ringCollision:2e-6 oscillatingPlate:0.002 periodicHill:0.02)
     string(REPLACE ":" ";" parts ${entry})
     list(GET parts 0 tutorial)
@@ -79,7 +79,7 @@ set(restartEdit_damBreak "sph_set constant/damBreakProperties dx 2.286e-3 && sph
 set(restartEdit_periodicHill "sph_set constant/periodicHillProperties resolution 10")
 set(restartEdit_ringCollision "sph_set constant/ringProperties dx 0.002")
 set(restartEdit_oscillatingPlate "sph_set constant/plateProperties dx 0.005 && sph_set constant/plateProperties length 0.1")
-foreach(entry couette:0.2:restart poiseuille:0.2:latestTime damBreak:0.04:restartFrom
+foreach(entry couette:0.2:restart poiseuille:0.2:latestTime poiseuilleRe50:0.2:restart damBreak:0.04:restartFrom
               periodicHill:0.4:restart ringCollision:1e-4:restart oscillatingPlate:0.1:restartFrom)
     string(REPLACE ":" ";" parts ${entry})
     list(GET parts 0 tutorial)
@@ -134,7 +134,11 @@ set_tests_properties(badInputs PROPERTIES LABELS regression)
 # three-resolution studies are ./Allrun (validation/*/Allrun without arguments).
 add_test(NAME validation_couette COMMAND ${PROJECT_SOURCE_DIR}/validation/couette/Allrun 40)
 add_test(NAME validation_poiseuille COMMAND ${PROJECT_SOURCE_DIR}/validation/poiseuille/Allrun 40)
-set_tests_properties(validation_couette validation_poiseuille PROPERTIES
+# ... and with the boundary-particle walls of tutorials/poiseuilleRe50 (the high-Re cure)
+add_test(NAME validation_poiseuilleBoundaryParticles
+         COMMAND ${CMAKE_COMMAND} -E env WALLS=boundaryParticles OMP_NUM_THREADS=1
+                 ${PROJECT_SOURCE_DIR}/validation/poiseuille/Allrun 40)
+set_tests_properties(validation_couette validation_poiseuille validation_poiseuilleBoundaryParticles PROPERTIES
                      LABELS validation ENVIRONMENT "SPH_BIN=${CMAKE_BINARY_DIR}/bin" TIMEOUT 1500)
 add_test(NAME validation_editedCases COMMAND ${PROJECT_SOURCE_DIR}/validation/editedCases/Allrun)
 set_tests_properties(validation_editedCases PROPERTIES

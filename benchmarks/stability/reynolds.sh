@@ -13,7 +13,7 @@
 # The baseline runs the tutorial application; the artificial-viscosity and density-diffusion
 # variants run <scene>StabSPH (channelStabSPH.cpp: the same program plus those two terms).
 
-reynoldsCase()   # reynoldsCase SCENE RE C0FACTOR -> sets RE_EDITS
+reynoldsCase()   # reynoldsCase SCENE RE C0FACTOR -> sets RE_EDITS and RE_PB (rho0 c0^2)
 {
     local scene=$1 re=$2 f=$3
     local u F c0
@@ -26,22 +26,41 @@ reynoldsCase()   # reynoldsCase SCENE RE C0FACTOR -> sets RE_EDITS
         c0=$(awk -v u="$u" -v f="$f" 'BEGIN { printf "%.6g", f * 10 * u }')
         RE_EDITS=("constant/channelProperties:wallVelocity=($u 0)" "constant/equationOfState:c0=$c0")
     fi
+    RE_PB=$(awk -v c="$c0" 'BEGIN { printf "%.6g", 1000 * c * c }')
 }
 
-reynoldsVariant()   # reynoldsVariant SCENE NAME C0FACTOR APP [EDIT ...]
-{
+reynoldsVariant()   # reynoldsVariant SCENE NAME C0FACTOR APP [EDIT ...]; @PB@ in an edit = rho0 c0^2
+{                   # REYNOLDS_T, when set, is the run length at every Re
     local scene=$1 name=$2 f=$3 app=$4; shift 4
-    local re T
+    local re T e edits
     for re in $RE_LIST; do
         T=160
         [ "$re" -ge 50 ] && T=48
+        [ -n "${REYNOLDS_T:-}" ] && T=$REYNOLDS_T
         [ $QUICK = 1 ] && T=1
         APP=$app
         BASE=("constant/channelProperties:dx=2e-4" "system/controlDict:endTime=$T"
               "system/controlDict:writeInterval=$([ $QUICK = 1 ] && echo 1 || echo 16)")
         reynoldsCase "$scene" "$re" "$f"
-        point "$scene" "$name" "$re" "${RE_EDITS[@]}" "$@"
+        edits=()
+        for e in "$@"; do edits+=("${e//@PB@/$RE_PB}"); done
+        point "$scene" "$name" "$re" "${RE_EDITS[@]}" "${edits[@]}"
     done
+}
+
+# The cure (benchmarks/stability/README.md): the boundary-particle walls of seed §4.2 (three
+# staggered rows behind each plate, 'noSlip extrapolated'), alone, with the transport velocity
+# of Adami, Hu & Adams (2013) at p_b = rho0 c0^2, and with it and density diffusion 0.1 (the
+# periodic hill's settings, tutorials/poiseuilleRe50); 160 s at every Re (at Re 50 a wall strain of
+# 2,000 for Poiseuille, 500 for Couette: the mirror ghosts fail at 180-390).
+cureVariants()   # cureVariants SCENE
+{
+    local walls=("system/sphSchemes:wallModel=boundaryParticles" "system/sphSchemes:noSlip=extrapolated")
+    REYNOLDS_T=160 reynoldsVariant "$1" boundaryParticles 1 "${1}SPH" "${walls[@]}"
+    REYNOLDS_T=160 reynoldsVariant "$1" boundaryParticlesTV 1 "${1}SPH" "${walls[@]}" \
+        "system/sphSchemes:transportVelocity={ backgroundPressure @PB@; }"
+    REYNOLDS_T=160 reynoldsVariant "$1" boundaryParticlesTVDD 1 "${1}SPH" "${walls[@]}" \
+        "system/sphSchemes:transportVelocity={ backgroundPressure @PB@; }" "system/sphSchemes:densityDiffusion=0.1"
 }
 
 TIMEOUT=900
@@ -62,9 +81,10 @@ for RS in ${REYNOLDS_SCENES-poiseuille couette}; do
         reynoldsVariant "$RS" c0x2 2 "${RS}SPH"
         reynoldsVariant "$RS" zeta1_0.05 1 "${RS}StabSPH" "system/sphSchemes:artificialViscosity={ zeta1 0.05; zeta2 0; }"
     fi
+    cureVariants "$RS"
     if [ $QUICK = 0 ]; then
         "$HERE/map" "$RESULTS/$CSVNAME.csv" "$RESULTS/$CSVNAME.png" \
-            "$RS: Reynolds number per variant (dx 2e-4; 160 s to Re 20, 48 s above)" 2> /dev/null ||
+            "$RS: Reynolds number per variant (dx 2e-4; 160 s to Re 20, 48 s above; the cure 160 s)" 2> /dev/null ||
             echo "run: map failed for $CSVNAME" >&2
     fi
     # the smoke version: every variant must have run (1 s at Re 5 is stable for all of them)
@@ -114,6 +134,26 @@ if [ $QUICK = 0 ] && [ "${REYNOLDS_P0:-0}" = 1 ]; then
     reynoldsCase poiseuille 20 1
     point poiseuille p0_0.05rhoc2 20 "${RE_EDITS[@]}" "constant/equationOfState:p0=0.125"
     unset CSVNAME
+fi
+
+# Only the cure's rows, appended to results/reynolds<Scene>.csv, with REYNOLDS_CURE=1 (the
+# variants above stay as they are; REYNOLDS_SCENES= skips those):
+#   REYNOLDS_SCENES= REYNOLDS_CURE=1 benchmarks/stability/run reynolds
+if [ $QUICK = 0 ] && [ "${REYNOLDS_CURE:-0}" = 1 ]; then
+    for RS in poiseuille couette; do
+        TUTORIAL=$RS
+        CSVNAME=reynolds${RS^}
+        RE_LIST="5 20 50"
+        [ "$RS" = couette ] && RE_LIST="5 50"
+        echo "== the cure, $RS"
+        grep -v ',boundaryParticles' "$RESULTS/$CSVNAME.csv" > "$RESULTS/$CSVNAME.csv.new"
+        mv "$RESULTS/$CSVNAME.csv.new" "$RESULTS/$CSVNAME.csv"
+        cureVariants "$RS"
+        "$HERE/map" "$RESULTS/$CSVNAME.csv" "$RESULTS/$CSVNAME.png" \
+            "$RS: Reynolds number per variant (dx 2e-4; 160 s to Re 20, 48 s above; the cure 160 s)" 2> /dev/null ||
+            echo "run: map failed for $CSVNAME" >&2
+        unset CSVNAME
+    done
 fi
 
 # Couette at Re 50 for the full 160 s (10 x the tutorial's 16 s), with REYNOLDS_COUETTE_LONG=1:

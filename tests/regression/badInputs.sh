@@ -82,7 +82,7 @@ check schemeMismatch couette $S "compiled with viscosity Morris; the case asks f
 check kernelMismatch poiseuille $S "compiled with kernel cubicSpline" "sed -i 's/^kernel .*/kernel wendlandC2;/' $S"
 check integratorUnknown damBreak $S "offers timeIntegration predictorCorrector or leapfrog; the case asks for 'verlet'" "sed -i 's/^timeIntegration .*/timeIntegration verlet;/' $S"
 check integratorNotInSolid ringCollision $S "compiled with timeIntegration predictorCorrector" "sed -i 's/^timeIntegration .*/timeIntegration leapfrog;/' $S"
-check termNotCompiled couette $S "compiled without densityDiffusion" "echo 'densityDiffusion 0.1;' >> $S"
+check termNotCompiled damBreak $S "compiled without densityDiffusion" "echo 'densityDiffusion 0.1;' >> $S"
 check smoothingRange couette $S "smoothingLengthRatio" "sed -i 's/^smoothingLengthRatio .*/smoothingLengthRatio 0.5;/' $S"
 check missingSemicolon couette $T "missing ';' at the end of entry 'nu'" "sed -i 's/^nu .*/nu 1e-6/' $T"
 check unbalancedBrace poiseuille $S "never closed|unexpected" "echo 'artificialViscosity { zeta1 0.1;' >> $S"
@@ -104,7 +104,7 @@ check xsphRange damBreak $S "'xsph' must be in the range" "sed -i 's/^xsph .*/xs
 check stressExponent damBreak $S "n must be a whole number" "sed -i 's/^artificialStress .*/artificialStress { xi 0.3; n 4.5; }/' $S"
 check viscosityMisspelt damBreak $S "unknown keyword 'zeta3'" "sed -i 's/^artificialViscosity .*/artificialViscosity { zeta1 0.1; zeta3 0; }/' $S"
 check ghostsNotInDamBreak damBreak $S "compiled with wallModel boundaryParticles" "sed -i 's/^wallModel .*/wallModel ghostParticles;/' $S"
-check xsphNotInChannel poiseuille $S "compiled without xsph" "echo 'xsph 0.5;' >> $S"
+check artificialViscosityNotInChannel poiseuille $S "compiled without artificialViscosity" "echo 'artificialViscosity { zeta1 0.05; zeta2 0; }' >> $S"
 
 # Periodic hill.
 P=constant/periodicHillProperties
@@ -120,10 +120,13 @@ check hillSteadyMisspelt periodicHill $P "unknown keyword 'windw'" "sed -i 's/wi
 check hillTransportMisspelt periodicHill $S "unknown keyword 'backgroundPresure'" "sed -i 's/backgroundPressure 225/backgroundPresure 225/' $S"
 check hillTransportNegative periodicHill $S "'backgroundPressure' must be positive" "sed -i 's/backgroundPressure 225/backgroundPressure -225/' $S"
 check hillTransportWord periodicHill $S "Valid: \\(off\\)" "sed -i 's/^transportVelocity .*/transportVelocity on;/' $S"
-check transportOnChannel couette $S "compiled without transportVelocity" "echo 'transportVelocity { backgroundPressure 1; }' >> $S"
+check transportNotInDamBreak damBreak $S "compiled without transportVelocity" "echo 'transportVelocity { backgroundPressure 1; }' >> $S"
 check hillNoSlipWord periodicHill $S "Valid: \\(wallVelocity extrapolated\\)" "sed -i 's/^noSlip .*/noSlip partial;/' $S"
 check interfaceDensityOnGhosts couette $S "interfaceDensity applies to boundary particles only" "echo 'interfaceDensity evolving;' >> $S"
 check extrapolatedNoWallDistance damBreak $S "needs the distances" "echo 'noSlip extrapolated;' >> $S"
+check channelWallModelUnknown couette $S "offers wallModel ghostParticles or boundaryParticles" "sed -i 's/^wallModel .*/wallModel fixedParticles;/' $S"
+check ghostVelocityOnBoundaryParticles poiseuille $S "ghostVelocity applies to ghostParticles walls only" "sed -i 's/^wallModel .*/wallModel boundaryParticles;/' $S && echo 'ghostVelocity noSlip;' >> $S"
+check extrapolatedOnGhosts poiseuille $S "needs boundary-particle walls" "echo 'noSlip extrapolated;' >> $S"
 
 # Elastic solids (rings, plate).
 R=constant/ringProperties M=constant/solidProperties P=constant/plateProperties

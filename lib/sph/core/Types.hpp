@@ -4,6 +4,16 @@
 
 #include <Eigen/Core>
 
+// The fused pair loop calls every listed term per pair through small forwarding functions.
+// Whether they are inlined is the compiler's heuristic: with the optional terms added to
+// poiseuilleSPH's Model GCC 12 left the pair sum a function call per pair (perf: +55% on the
+// ghost-wall tutorial), while the periodic hill's nine terms were inlined. So they are forced.
+#if defined(__GNUC__) || defined(__clang__)
+#define SPH_ALWAYS_INLINE inline __attribute__((always_inline))
+#else
+#define SPH_ALWAYS_INLINE inline
+#endif
+
 namespace sph
 {
 

@@ -25,6 +25,7 @@
 
 #include "sph/core/MemoryUse.hpp"
 #include "sph/core/Types.hpp"
+#include "sph/integrators/RateFields.hpp"
 #include "sph/integrators/StepAnnouncement.hpp"
 #include "sph/io/Checkpoint.hpp"
 
@@ -73,6 +74,11 @@ public:
                 scene.wrap(ps.x[i]);
                 ps.v[i] = vHalf_[i] + half * F[i].dvdt;
             }
+            else if (slidesRigidly(scene, i))
+            {
+                ps.x[i] += dt * ps.v[i];
+                scene.wrap(ps.x[i]);
+            }
             if (scene.evolvesDensity(i))
             {
                 rhoHalf_[i] += half * F[i].drhodt;
@@ -100,12 +106,12 @@ public:
         std::vector<double> d;
         d.reserve(F.size());
         for (const auto& r : F) d.push_back(r.drhodt);
-        s["leapfrog.dvdt"] = flatten(F, [](auto& r) -> auto& { return r.dvdt; });
+        s["leapfrog.dvdt"] = flattenRateField<Dim>(F, [](auto& r) -> auto& { return r.dvdt; });
         s["leapfrog.drhodt"] = std::move(d);
         if constexpr (Scene::hasXsph)
-            s["leapfrog.xsph"] = flatten(F, [](auto& r) -> auto& { return r.xsph; });
+            s["leapfrog.xsph"] = flattenRateField<Dim>(F, [](auto& r) -> auto& { return r.xsph; });
         if constexpr (Scene::hasTransport)
-            s["leapfrog.transport"] = flatten(F, [](auto& r) -> auto& { return r.transport; });
+            s["leapfrog.transport"] = flattenRateField<Dim>(F, [](auto& r) -> auto& { return r.transport; });
         return s;
     }
 
@@ -120,15 +126,15 @@ public:
         const auto& d = c.get("leapfrog.drhodt", n);
         auto& F = scene.mutableRates();
         F.resize(n);
-        unflatten(c.get("leapfrog.dvdt", Dim * n), F, [](auto& r) -> auto& { return r.dvdt; });
+        unflattenRateField<Dim>(c.get("leapfrog.dvdt", Dim * n), F, [](auto& r) -> auto& { return r.dvdt; });
         for (std::size_t i = 0; i < n; ++i) F[i].drhodt = d[i];
         if constexpr (Scene::hasXsph)
-            unflatten(c.get("leapfrog.xsph", Dim * n), F, [](auto& r) -> auto& { return r.xsph; });
+            unflattenRateField<Dim>(c.get("leapfrog.xsph", Dim * n), F, [](auto& r) -> auto& { return r.xsph; });
         if constexpr (Scene::hasTransport)
         {
             // A checkpoint written by a program without the transport velocity has no a_b^n: 0.
             if (c.has("leapfrog.transport"))
-                unflatten(c.get("leapfrog.transport", Dim * n), F,
+                unflattenRateField<Dim>(c.get("leapfrog.transport", Dim * n), F,
                           [](auto& r) -> auto& { return r.transport; });
             else
                 for (auto& r : F) r.transport.setZero();
@@ -146,24 +152,6 @@ public:
     }
 
 private:
-    // One vector field of every rate record, its Dim components particle after particle (the
-    // checkpoint's layout), and back.
-    template <class Rates, class Field>
-    static std::vector<double> flatten(const std::vector<Rates>& F, Field field)
-    {
-        std::vector<double> values;
-        values.reserve(Dim * F.size());
-        for (const auto& r : F)
-            for (int k = 0; k < Dim; ++k) values.push_back(field(r)[k]);
-        return values;
-    }
-    template <class Rates, class Field>
-    static void unflatten(const std::vector<double>& values, std::vector<Rates>& F, Field field)
-    {
-        for (std::size_t i = 0; i < F.size(); ++i)
-            for (int k = 0; k < Dim; ++k) field(F[i])[k] = values[Dim * i + k];
-    }
-
     bool primed_ = false;
     std::vector<Vec<Dim>> positionRate_, vHalf_;
     std::vector<Real> rhoHalf_;

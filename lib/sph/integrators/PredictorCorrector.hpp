@@ -17,7 +17,9 @@
 
 #include "sph/core/MemoryUse.hpp"
 #include "sph/core/Types.hpp"
+#include "sph/integrators/RateFields.hpp"
 #include "sph/integrators/StepAnnouncement.hpp"
+#include "sph/io/Checkpoint.hpp"
 
 #include <type_traits>
 #include <utility>
@@ -63,6 +65,34 @@ public:
         advance(scene, dt);
     }
 
+    // With the transport velocity on, a step's first evaluation moves the density by the offset
+    // dt/2 a_b of the previous step's last rates (FluidScene::updateTransportOffset): the
+    // checkpoint carries that a_b, so a restarted run continues bit for bit. Nothing otherwise.
+    template <class Scene>
+    io::StateMap saveState(const Scene& scene) const
+    {
+        io::StateMap s;
+        if constexpr (Scene::hasTransport)
+            if (!scene.rates().empty() && scene.rates().size() == scene.particles().realCount())
+                s["predictorCorrector.transport"] =
+                    flattenRateField<Dim>(scene.rates(), [](auto& r) -> auto& { return r.transport; });
+        return s;
+    }
+
+    template <class Scene>
+    void restoreState(Scene& scene, const io::CheckpointState& c)
+    {
+        if constexpr (Scene::hasTransport)
+        {
+            if (!c.has("predictorCorrector.transport")) return;  // written without the term: a_b = 0
+            const std::size_t n = scene.particles().realCount();
+            auto& F = scene.mutableRates();
+            F.assign(n, typename std::decay_t<decltype(F)>::value_type{});
+            unflattenRateField<Dim>(c.get("predictorCorrector.transport", Dim * n), F,
+                                    [](auto& r) -> auto& { return r.transport; });
+        }
+    }
+
     // The state at the start of the step, kept for the corrector.
     MemoryGroup memoryUse() const
     {
@@ -95,6 +125,11 @@ private:
                 ps.x[i] = x0_[i] + tau * positionRate_[i];
                 scene.wrap(ps.x[i]);
                 ps.v[i] = v0_[i] + tau * rates[i].dvdt;
+            }
+            else if (slidesRigidly(scene, i))
+            {
+                ps.x[i] = x0_[i] + tau * ps.v[i];
+                scene.wrap(ps.x[i]);
             }
             if (scene.evolvesDensity(i)) ps.rho[i] = rho0_[i] + tau * rates[i].drhodt;
             if constexpr (detail::HasStress<Scene>::value)

@@ -183,6 +183,11 @@ public:
     {
         return particles_.type[i] == static_cast<int>(ParticleType::Fluid);
     }
+    // With sliding walls on, a boundary particle moves at its own (prescribed, constant)
+    // velocity: the rows of a plate sliding along itself (couetteSPH's upper wall). A wall at
+    // rest has v = 0 and so stays where it is either way.
+    bool slidesParticle(std::size_t i) const { return slidingWalls_ && !movesParticle(i); }
+    void slideWalls(bool slide) { slidingWalls_ = slide; }
     // Fluid and wall-layer particles evolve their density by continuity; interface particles
     // on the wall surface keep rho0 (seed §4.2).
     bool evolvesDensity(std::size_t i) const
@@ -275,6 +280,7 @@ private:
     std::vector<Vec<Dim>> transportOffset_;  // empty unless the transport velocity is on
     Real stepDt_ = 0;
     bool wallSuction_ = false;
+    bool slidingWalls_ = false;
     bool interfaceEvolves_ = false;
 };
 

@@ -3,6 +3,7 @@
 // with, and an optional term the Model does not list must not be switched on.
 #pragma once
 
+#include "sph/boundary/WallChoice.hpp"
 #include "sph/integrators/IntegratorNames.hpp"
 #include "sph/scene/SchemeCheck.hpp"
 #include "sph/terms/ArtificialStress.hpp"
@@ -35,7 +36,8 @@ void checkModelSchemes(const io::Dictionary& schemes, const std::string& program
 {
     schemes.allowKeys(sphSchemesKeywords());
     checkSchemeWord(schemes, program, "kernel", {Model::Kernel::name});
-    checkSchemeWord(schemes, program, "wallModel", {Model::Boundary::name});
+    checkSchemeWord(schemes, program, "wallModel",
+                    boundary::wallModelNames<typename Model::Boundary>());
     checkSchemeWord(schemes, program, "timeIntegration", integratorNames<typename Model::Integrator>());
     if constexpr (Model::Terms::template has<terms::MorrisViscosity>())
         checkSchemeWord(schemes, program, "viscosity", {terms::MorrisViscosity::name});

@@ -1,7 +1,16 @@
 // ChannelFlow: the seed paper's channel (§5.1): fluid between plates at y = 0 and y = width,
 // periodic in x over 'length', on a square lattice of spacing dx with the first and last
 // layers dx/2 from the walls (so mirror ghosts sit exactly on the lattice continued through
-// the wall). Walls are ghost-particle walls; the upper one may slide (Couette).
+// the wall). The upper wall may slide (Couette). Two wall treatments (system/sphSchemes
+// wallModel):
+//   ghostParticles     seed §4.1: mirror images of the fluid, rebuilt every evaluation;
+//   boundaryParticles  seed §4.2: fixed rows behind each plate, staggered at (l + 1/2) dx so
+//                      that they continue the fluid lattice through the wall and each particle's
+//                      cell dx^2 tiles the wall exactly (as the periodic hill's staggered walls,
+//                      setups/PeriodicHill.hpp); enough rows to fill the kernel support (2h).
+//                      The upper rows carry and move with the plate's velocity. These walls do
+//                      not develop the high-Reynolds-number instability of the mirror ghosts
+//                      (benchmarks/stability/README.md).
 //
 // Usage (constant/channelProperties):
 //   width        4e-3;          // [m] channel width, > 0
@@ -11,6 +20,7 @@
 //   bodyForce    (6.25e-5 0);   // [m/s^2] driving force per unit mass (Poiseuille only)
 #pragma once
 
+#include "sph/boundary/BoundaryParticles.hpp"
 #include "sph/boundary/GhostWalls.hpp"
 #include "sph/core/Format.hpp"
 #include "sph/io/Dictionary.hpp"
@@ -18,7 +28,9 @@
 #include "sph/particles/ParticleSet.hpp"
 #include "sph/setups/WholeMultiple.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <functional>
 #include <string>
 
 namespace sph::setups
@@ -93,10 +105,50 @@ struct ChannelParameters
 
     Domain<2> domain() const { return Domain<2>::box(Vec<2>(0, 0), Vec<2>(length, width), {true, false}); }
 
+    std::vector<boundary::PlaneWall<2>> plates() const
+    {
+        return {{1, 0.0, +1, Vec<2>::Zero()}, {1, width, -1, wallVelocity}};
+    }
+
     boundary::GhostWalls<2> walls(boundary::GhostWalls<2>::GhostVelocity kind) const
     {
-        return boundary::GhostWalls<2>(
-            {{1, 0.0, +1, Vec<2>::Zero()}, {1, width, -1, wallVelocity}}, kind);
+        return boundary::GhostWalls<2>(plates(), kind);
+    }
+
+    // The boundary-particle walls: 'rows' rows behind each plate (ceil(2 h / dx) fill the
+    // support), added to ps, and every particle's distance from the nearer wall surface (the
+    // fluid's, then the rows' depths) for MorrisViscosity's 'noSlip extrapolated'.
+    void addBoundaryParticles(ParticleSet<2>& ps, Real rho0, int rows) const
+    {
+        const auto distance = wallDistance();
+        ps.wallDistance.clear();
+        for (std::size_t i = 0; i < ps.realCount(); ++i) ps.wallDistance.push_back(distance(ps.x[i]));
+        const Real mass = rho0 * dx * dx;
+        for (int layer = 0; layer < rows; ++layer)
+        {
+            const Real depth = (layer + 0.5) * dx;
+            for (int i = 0; i < layersAlong; ++i)
+            {
+                const Real x = (i + 0.5) * dx;
+                ps.addReal(Vec<2>(x, -depth), Vec<2>::Zero(), rho0, mass, ParticleType::Wall);
+                ps.wallDistance.push_back(depth);
+                ps.addReal(Vec<2>(x, width + depth), wallVelocity, rho0, mass, ParticleType::Wall);
+                ps.wallDistance.push_back(depth);
+            }
+        }
+    }
+
+    std::function<Real(const Vec<2>&)> wallDistance() const
+    {
+        const Real W = width;
+        return [W](const Vec<2>& x) { return std::min(x[1], W - x[1]); };
+    }
+
+    boundary::BoundaryParticles<2> boundaryParticleWalls() const
+    {
+        boundary::BoundaryParticles<2> walls(plates());
+        walls.setWallDistance(wallDistance());
+        return walls;
     }
 
 };

@@ -11,6 +11,7 @@
 #include "sph/scene/TimeLoop.hpp"
 #include "sph/setups/FluidProperties.hpp"
 #include "sph/setups/RunSettings.hpp"
+#include "sph/terms/TransportVelocity.hpp"
 
 #include <cstdio>
 #include <functional>
@@ -49,9 +50,10 @@ struct FluidRunSettings : RunSettings
         s.timeIntegration = schemes.get<std::string>("timeIntegration");
         if (schemes.found("interfaceDensity"))
         {
-            if (std::string(Model::Boundary::name) != "boundaryParticles")
-                schemes.fatal("interfaceDensity", program + " has " + Model::Boundary::name +
-                                                      " walls: interfaceDensity applies to boundary "
+            const std::string walls = schemes.get<std::string>("wallModel");
+            if (walls != "boundaryParticles")
+                schemes.fatal("interfaceDensity", "the case's walls are " + walls +
+                                                      ": interfaceDensity applies to boundary "
                                                       "particles only");
             s.interfaceDensityEvolves =
                 schemes.getWord("interfaceDensity", {"fixed", "evolving"}) == "evolving";
@@ -61,6 +63,21 @@ struct FluidRunSettings : RunSettings
         return s;
     }
 };
+
+// The log's "Motion" line when the scene's Model lists the transport velocity and the case
+// switches it on.
+template <class Scene>
+void logTransportVelocity(const Scene& scene, const FluidProperties& fluid)
+{
+    if constexpr (Scene::hasTransport)
+    {
+        const Real pb = scene.terms().template get<terms::TransportVelocity>().backgroundPressure();
+        if (pb > 0)
+            std::printf("Motion  : transport velocity (Adami et al. 2013), background pressure "
+                        "p_b = %g Pa = %g rho0 c0^2\n",
+                        pb, pb / (fluid.rho0 * fluid.c0 * fluid.c0));
+    }
+}
 
 // Run a built fluid scene to endTime as every fluid application does: .vtp/.pvd output, the
 // fluid monitor every step, the blow-up guard, re-sorting by cell every reorderInterval steps,

@@ -6,6 +6,7 @@
 // constant/equationOfState (FluidProperties), constant/channelProperties (ChannelFlow).
 #pragma once
 
+#include "sph/boundary/WallChoice.hpp"
 #include "sph/core/Format.hpp"
 #include "sph/io/CaseFiles.hpp"
 #include "sph/scene/Application.hpp"
@@ -14,8 +15,10 @@
 #include "sph/setups/ChannelFlow.hpp"
 #include "sph/setups/FluidRunSettings.hpp"
 
+#include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <type_traits>
 
 namespace sph::setups
 {
@@ -59,35 +62,70 @@ int runChannelFlow(int argc, char** argv, const std::string& program, ChannelDri
         ctx.bodyForce = channel.bodyForce;
         ctx.schemes = &schemes;
 
-        FluidScene<Model> scene(channel.particles(fluid.rho0), channel.domain(),
-                                typename Model::Kernel(h), fluid.tait(),
-                                Model::Terms::fromCase(ctx),
-                                channel.walls(noSlipGhosts ? Ghosts::GhostVelocity::NoSlip
-                                                           : Ghosts::GhostVelocity::Kinematic));
-        scene.sortByCell();
+        const std::string wallModel = schemes.template get<std::string>("wallModel");
+        if (wallModel != boundary::GhostWalls<2>::name && schemes.found("ghostVelocity"))
+            schemes.fatal("ghostVelocity", "the case's walls are " + wallModel +
+                                               ": ghostVelocity applies to ghostParticles walls only");
+        if (wallModel == boundary::GhostWalls<2>::name && schemes.found("noSlip") &&
+            schemes.getWord("noSlip", {"wallVelocity", "extrapolated"}) == "extrapolated")
+            schemes.fatal("noSlip", "'noSlip extrapolated' needs boundary-particle walls (wallModel "
+                                    "boundaryParticles); ghost walls are no-slip by construction");
+        boundary::withChosenWalls<Model>(wallModel, [&](auto model) {
+            using M = typename decltype(model)::type;
+            using Walls = typename M::Boundary;
+            constexpr bool ghosts = std::is_same_v<Walls, boundary::GhostWalls<2>>;
+            auto particles = channel.particles(fluid.rho0);
+            const int wallRows = static_cast<int>(std::ceil(2.0 * hOverDx - 1e-9));
+            Walls walls = [&] {
+                if constexpr (ghosts)
+                    return channel.walls(noSlipGhosts ? Ghosts::GhostVelocity::NoSlip
+                                                      : Ghosts::GhostVelocity::Kinematic);
+                else
+                {
+                    channel.addBoundaryParticles(particles, fluid.rho0, wallRows);
+                    return channel.boundaryParticleWalls();
+                }
+            }();
+            FluidScene<M> scene(std::move(particles), channel.domain(), typename M::Kernel(h),
+                                fluid.tait(), M::Terms::fromCase(ctx), std::move(walls));
+            if constexpr (!ghosts)
+            {
+                // The plates are always wetted: their particles may pull as well as push (else the
+                // wall layers are repulsive wherever the pressure dips below p0, FluidScene), and
+                // the upper rows slide with the plate.
+                scene.allowWallSuction(true);
+                scene.slideWalls(true);
+            }
+            scene.sortByCell();
 
-        TimeStepLimits limits{h, fluid.c0, fluid.nu, channel.bodyForce.norm()};
-        std::printf("Model   : kernel %s, terms (%s), walls %s, integrator %s\n",
-                    Model::Kernel::name, Model::Terms::names().c_str(), Model::Boundary::name,
-                    integratorName<typename Model::Integrator>().c_str());
-        std::printf("Channel : width %g m, length %g m, dx %g m (%d x %d = %zu particles), "
-                    "h = %g dx\n",
-                    channel.width, channel.length, channel.dx, channel.layersAlong,
-                    channel.layersAcross, scene.particles().realCount(), hOverDx);
-        std::printf("Flow    : U_ref %g m/s, Re = U_ref width / nu = %g, Mach = U_ref / c0 = %g\n",
-                    uRef, uRef * L / fluid.nu, mach);
-        std::printf("deltaT  : acoustic %g s, viscous %g s, body force %g s; safety factor %g\n",
-                    limits.acoustic(uRef), limits.viscous(), limits.force(),
-                    control.safetyFactor);
-        if (mach > 0.1)
-            std::printf("Warning : Mach %g > 0.1: density varies by more than about 1%%; "
-                        "raise c0 in constant/equationOfState\n",
-                        mach);
-        if (!control.adjustTimeStep && control.deltaT > limits.stable(uRef))
-            std::printf("Warning : the fixed deltaT %g is above the stability limit %g\n",
-                        control.deltaT, limits.stable(uRef));
+            TimeStepLimits limits{h, fluid.c0, fluid.nu, channel.bodyForce.norm()};
+            std::printf("Model   : kernel %s, terms (%s), walls %s, integrator %s\n",
+                        M::Kernel::name, M::Terms::names().c_str(), Walls::name,
+                        integratorName<typename M::Integrator>().c_str());
+            const std::size_t nFluid = channel.layersAlong * std::size_t(channel.layersAcross);
+            std::printf("Channel : width %g m, length %g m, dx %g m (%d x %d = %zu particles), "
+                        "h = %g dx\n",
+                        channel.width, channel.length, channel.dx, channel.layersAlong,
+                        channel.layersAcross, nFluid, hOverDx);
+            if constexpr (!ghosts)
+                std::printf("Walls   : %zu boundary particles, %d staggered rows behind each plate\n",
+                            scene.particles().realCount() - nFluid, wallRows);
+            std::printf("Flow    : U_ref %g m/s, Re = U_ref width / nu = %g, Mach = U_ref / c0 = %g\n",
+                        uRef, uRef * L / fluid.nu, mach);
+            logTransportVelocity(scene, fluid);
+            std::printf("deltaT  : acoustic %g s, viscous %g s, body force %g s; safety factor %g\n",
+                        limits.acoustic(uRef), limits.viscous(), limits.force(),
+                        control.safetyFactor);
+            if (mach > 0.1 * (1 + 1e-9))  // not for Mach 0.1 itself (c0 = 10 U, the design rule)
+                std::printf("Warning : Mach %g > 0.1: density varies by more than about 1%%; "
+                            "raise c0 in constant/equationOfState\n",
+                            mach);
+            if (!control.adjustTimeStep && control.deltaT > limits.stable(uRef))
+                std::printf("Warning : the fixed deltaT %g is above the stability limit %g\n",
+                            control.deltaT, limits.stable(uRef));
 
-        runFluidScene<Model>(scene, settings, files, limits, {});
+            runFluidScene<M>(scene, settings, files, limits, {});
+        });
     });
 }
 

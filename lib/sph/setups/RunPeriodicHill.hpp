@@ -162,14 +162,7 @@ int runPeriodicHill(int argc, char** argv, const std::string& program, const std
                     "started %s\n",
                     hill.bulkVelocity, fluid.nu, Re, mach, fluid.p0,
                     hill.startFromPoiseuille ? "from local Poiseuille profiles" : "at rest");
-        if constexpr (Model::Terms::template has<terms::TransportVelocity>())
-        {
-            const Real pb = scene.terms().template get<terms::TransportVelocity>().backgroundPressure();
-            if (pb > 0)
-                std::printf("Motion  : transport velocity (Adami et al. 2013), background pressure "
-                            "p_b = %g Pa = %g rho0 c0^2\n",
-                            pb, pb / (fluid.rho0 * fluid.c0 * fluid.c0));
-        }
+        logTransportVelocity(scene, fluid);
         std::printf("Driving : body force by a PI controller, timeScale %g s, first guess %g m/s^2%s\n",
                     run.controllerTimeScale, force0,
                     hill.hill.flat() ? " (lowerWall flat: the exact steady force of the plane channel)" : "");

@@ -41,6 +41,7 @@ public:
     void pair(const FieldView<Dim>& f, std::size_t i, std::size_t j, const PairGeometry<Dim>& g,
               Rates<Dim>& rates) const
     {
+        if (coeff_ == 0.0) return;  // off: a Model may list the term for cases that switch it on
         // r_ji . grad_i W_ij = -r_ij . grad_i W_ij
         rates.drhodt += coeff_ * (f.rho[j] - f.rho[i]) * (-g.rij.dot(g.gradW)) /
                         (g.r2 + eta2_) * f.m[j] / f.rho[j];

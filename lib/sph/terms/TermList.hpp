@@ -93,28 +93,22 @@ public:
     template <class T>
     static constexpr bool has() { return (std::is_same_v<T, Terms> || ...); }
 
+    // Every listed term's pair sum for the pair (i, j): a fold over the terms, forced inline into
+    // the neighbour loop (SPH_ALWAYS_INLINE) so the loop has no call per pair.
     template <class F, int Dim, class R>
-    void pair(const F& f, std::size_t i, std::size_t j, const PairGeometry<Dim>& g,
-              R& rates) const
+    SPH_ALWAYS_INLINE void pair(const F& f, std::size_t i, std::size_t j, const PairGeometry<Dim>& g,
+                                R& rates) const
     {
-        std::apply(
-            [&](const auto&... term) {
-                (pairOne(term, f, i, j, g, rates), ...);
-            },
-            terms_);
+        pairAll(f, i, j, g, rates, std::index_sequence_for<Terms...>{});
     }
 
     // Only the terms that change the density (static constexpr bool changesDensity = true):
     // all a particle that does not move needs (a wall layer evolving its density).
     template <class F, int Dim, class R>
-    void densityPair(const F& f, std::size_t i, std::size_t j, const PairGeometry<Dim>& g,
-                     R& rates) const
+    SPH_ALWAYS_INLINE void densityPair(const F& f, std::size_t i, std::size_t j,
+                                       const PairGeometry<Dim>& g, R& rates) const
     {
-        std::apply(
-            [&](const auto&... term) {
-                (densityPairOne(term, f, i, j, g, rates), ...);
-            },
-            terms_);
+        densityPairAll(f, i, j, g, rates, std::index_sequence_for<Terms...>{});
     }
 
     // Whether some listed term needs W(r) in this case: with XSPH and artificial stress both off
@@ -152,16 +146,31 @@ public:
     }
 
 private:
+    template <class F, int Dim, class R, std::size_t... I>
+    SPH_ALWAYS_INLINE void pairAll(const F& f, std::size_t i, std::size_t j, const PairGeometry<Dim>& g,
+                                   R& rates, std::index_sequence<I...>) const
+    {
+        (pairOne(std::get<I>(terms_), f, i, j, g, rates), ...);
+    }
+
+    template <class F, int Dim, class R, std::size_t... I>
+    SPH_ALWAYS_INLINE void densityPairAll(const F& f, std::size_t i, std::size_t j,
+                                          const PairGeometry<Dim>& g, R& rates,
+                                          std::index_sequence<I...>) const
+    {
+        (densityPairOne(std::get<I>(terms_), f, i, j, g, rates), ...);
+    }
+
     template <class T, class F, int Dim, class R>
-    static void pairOne(const T& term, const F& f, std::size_t i, std::size_t j,
-                        const PairGeometry<Dim>& g, R& rates)
+    SPH_ALWAYS_INLINE static void pairOne(const T& term, const F& f, std::size_t i, std::size_t j,
+                                          const PairGeometry<Dim>& g, R& rates)
     {
         if constexpr (detail::HasPair<T>::value) term.pair(f, i, j, g, rates);
     }
 
     template <class T, class F, int Dim, class R>
-    static void densityPairOne(const T& term, const F& f, std::size_t i, std::size_t j,
-                               const PairGeometry<Dim>& g, R& rates)
+    SPH_ALWAYS_INLINE static void densityPairOne(const T& term, const F& f, std::size_t i,
+                                                 std::size_t j, const PairGeometry<Dim>& g, R& rates)
     {
         if constexpr (detail::ChangesDensity<T>::value) term.pair(f, i, j, g, rates);
     }
