@@ -23,6 +23,6 @@ if(SPH_BUILD_TESTS)
     # modelCost on the couette tutorial, one run a variant: the table must list the Model's terms
     # and the fields it allocates (the log's "Memory" line), with a finite cost per particle-step.
     add_test(NAME modelCost_smoke
-             COMMAND bash -c "rm -rf modelCost && ${CMAKE_CURRENT_SOURCE_DIR}/modelCost/run -repeats 1 -out modelCost couette && grep -q 'terms (continuity pressure Morris)' modelCost/results/modelCost.md && grep -Eq '^Fields \\(tutorial\\): [0-9.]+ bytes per particle: particles ' modelCost/results/modelCost.md && grep -Eq '^\\| leapfrog \\| 800 \\| [0-9]+ \\| [0-9]+ \\|' modelCost/results/modelCost.md")
+             COMMAND bash -c "rm -rf modelCost && ${CMAKE_CURRENT_SOURCE_DIR}/modelCost/run -repeats 1 -out modelCost couette && grep -q 'terms (continuity densityDiffusion pressure Morris xsph transportVelocity)' modelCost/results/modelCost.md && grep -Eq '^\\| the high-Re cure[^|]*\\| 920 \\|' modelCost/results/modelCost.md && grep -Eq '^Fields \\(tutorial\\): [0-9.]+ bytes per particle: particles ' modelCost/results/modelCost.md && grep -Eq '^\\| leapfrog \\| 800 \\| [0-9]+ \\| [0-9]+ \\|' modelCost/results/modelCost.md")
     set_tests_properties(modelCost_smoke PROPERTIES LABELS smoke)
 endif()
