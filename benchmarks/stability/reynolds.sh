@@ -156,6 +156,30 @@ if [ $QUICK = 0 ] && [ "${REYNOLDS_CURE:-0}" = 1 ]; then
     done
 fi
 
+# The cure against the sound speed (a two-parameter map, c0 x Re), with REYNOLDS_CURE_C0=1:
+# boundaryParticlesTVDD at c0 x 0.5 and x 2 (p_b = rho0 c0^2 follows c0), rows appended to
+# results/reynolds<Scene>.csv (REYNOLDS_SCENES= skips the variants above).
+if [ $QUICK = 0 ] && [ "${REYNOLDS_CURE_C0:-0}" = 1 ]; then
+    for RS in poiseuille couette; do
+        TUTORIAL=$RS
+        CSVNAME=reynolds${RS^}
+        RE_LIST="5 20 50"
+        [ "$RS" = couette ] && RE_LIST="5 50"
+        echo "== the cure against c0, $RS"
+        grep -v ',boundaryParticlesTVDD_c0' "$RESULTS/$CSVNAME.csv" > "$RESULTS/$CSVNAME.csv.new"
+        mv "$RESULTS/$CSVNAME.csv.new" "$RESULTS/$CSVNAME.csv"
+        for f in 0.5 2; do
+            REYNOLDS_T=160 reynoldsVariant "$RS" "boundaryParticlesTVDD_c0x$f" "$f" "${RS}SPH" \
+                "system/sphSchemes:wallModel=boundaryParticles" "system/sphSchemes:noSlip=extrapolated" \
+                "system/sphSchemes:transportVelocity={ backgroundPressure @PB@; }" "system/sphSchemes:densityDiffusion=0.1"
+        done
+        "$HERE/map" "$RESULTS/$CSVNAME.csv" "$RESULTS/$CSVNAME.png" \
+            "$RS: Reynolds number per variant (dx 2e-4; 160 s to Re 20, 48 s above; the cure 160 s)" 2> /dev/null ||
+            echo "run: map failed for $CSVNAME" >&2
+        unset CSVNAME
+    done
+fi
+
 # Couette at Re 50 for the full 160 s (10 x the tutorial's 16 s), with REYNOLDS_COUETTE_LONG=1:
 # does the plane shear flow go unstable too once its walls have been sheared as long as the
 # Poiseuille runs that failed? Row appended to results/reynoldsCouette.csv.

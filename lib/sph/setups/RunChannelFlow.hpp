@@ -1,5 +1,7 @@
 // runChannelFlow<Model>: the whole of couetteSPH and poiseuilleSPH once their Model is fixed:
-// read the case, build the lattice, walls and terms, and run the time loop with output.
+// read the case, build the lattice, walls and terms, and run the time loop with output. The
+// case's wallModel picks the scene compiled for that wall treatment (boundary/WallChoice):
+// mirror ghosts, or boundary-particle rows behind the plates (setups/ChannelFlow).
 //
 // Case files read: system/controlDict (RunControl), system/sphSchemes (ModelCheck,
 // smoothingLengthRatio, reorderInterval, densityBand), constant/transportProperties and
