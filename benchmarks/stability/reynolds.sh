@@ -53,14 +53,46 @@ reynoldsVariant()   # reynoldsVariant SCENE NAME C0FACTOR APP [EDIT ...]; @PB@ i
 # of Adami, Hu & Adams (2013) at p_b = rho0 c0^2, and with it and density diffusion 0.1 (the
 # periodic hill's settings, tutorials/poiseuilleRe50); 160 s at every Re (at Re 50 a wall strain of
 # 2,000 for Poiseuille, 500 for Couette: the mirror ghosts fail at 180-390).
+CURE_WALLS=("system/sphSchemes:wallModel=boundaryParticles" "system/sphSchemes:noSlip=extrapolated")
+CURE_TV="system/sphSchemes:transportVelocity={ backgroundPressure @PB@; }"
+CURE_DD="system/sphSchemes:densityDiffusion=0.1"
 cureVariants()   # cureVariants SCENE
 {
-    local walls=("system/sphSchemes:wallModel=boundaryParticles" "system/sphSchemes:noSlip=extrapolated")
-    REYNOLDS_T=160 reynoldsVariant "$1" boundaryParticles 1 "${1}SPH" "${walls[@]}"
-    REYNOLDS_T=160 reynoldsVariant "$1" boundaryParticlesTV 1 "${1}SPH" "${walls[@]}" \
-        "system/sphSchemes:transportVelocity={ backgroundPressure @PB@; }"
-    REYNOLDS_T=160 reynoldsVariant "$1" boundaryParticlesTVDD 1 "${1}SPH" "${walls[@]}" \
-        "system/sphSchemes:transportVelocity={ backgroundPressure @PB@; }" "system/sphSchemes:densityDiffusion=0.1"
+    REYNOLDS_T=160 reynoldsVariant "$1" boundaryParticles 1 "${1}SPH" "${CURE_WALLS[@]}"
+    REYNOLDS_T=160 reynoldsVariant "$1" boundaryParticlesTV 1 "${1}SPH" "${CURE_WALLS[@]}" "$CURE_TV"
+    REYNOLDS_T=160 reynoldsVariant "$1" boundaryParticlesTVDD 1 "${1}SPH" "${CURE_WALLS[@]}" "$CURE_TV" "$CURE_DD"
+}
+
+# The cure against the sound speed (a two-parameter map, c0 x Re): the full cure at c0 x 0.5
+# and x 2 (p_b = rho0 c0^2 follows c0).
+cureC0Variants()   # cureC0Variants SCENE
+{
+    local f
+    for f in 0.5 2; do
+        REYNOLDS_T=160 reynoldsVariant "$1" "boundaryParticlesTVDD_c0x$f" "$f" "${1}SPH" \
+            "${CURE_WALLS[@]}" "$CURE_TV" "$CURE_DD"
+    done
+}
+
+# Re-run one family of rows in both channels' results/reynolds<Scene>.csv (the other rows stay),
+# then redraw the maps.
+rerunRows()   # rerunRows TITLE VARIANTS_REGEX FUNCTION
+{
+    local title=$1 variants=$2 fn=$3
+    for RS in poiseuille couette; do
+        TUTORIAL=$RS
+        CSVNAME=reynolds${RS^}
+        RE_LIST="5 20 50"
+        [ "$RS" = couette ] && RE_LIST="5 50"
+        echo "== $title, $RS"
+        grep -Ev "^[^,]*,($variants)," "$RESULTS/$CSVNAME.csv" > "$RESULTS/$CSVNAME.csv.new"
+        mv "$RESULTS/$CSVNAME.csv.new" "$RESULTS/$CSVNAME.csv"
+        "$fn" "$RS"
+        "$HERE/map" "$RESULTS/$CSVNAME.csv" "$RESULTS/$CSVNAME.png" \
+            "$RS: Reynolds number per variant (dx 2e-4; 160 s to Re 20, 48 s above; the cure 160 s)" 2> /dev/null ||
+            echo "run: map failed for $CSVNAME" >&2
+        unset CSVNAME
+    done
 }
 
 TIMEOUT=900
@@ -136,48 +168,14 @@ if [ $QUICK = 0 ] && [ "${REYNOLDS_P0:-0}" = 1 ]; then
     unset CSVNAME
 fi
 
-# Only the cure's rows, appended to results/reynolds<Scene>.csv, with REYNOLDS_CURE=1 (the
-# variants above stay as they are; REYNOLDS_SCENES= skips those):
+# Only the cure's rows (REYNOLDS_CURE=1) or the cure against c0 (REYNOLDS_CURE_C0=1), re-run in
+# results/reynolds<Scene>.csv; REYNOLDS_SCENES= skips the variants above:
 #   REYNOLDS_SCENES= REYNOLDS_CURE=1 benchmarks/stability/run reynolds
 if [ $QUICK = 0 ] && [ "${REYNOLDS_CURE:-0}" = 1 ]; then
-    for RS in poiseuille couette; do
-        TUTORIAL=$RS
-        CSVNAME=reynolds${RS^}
-        RE_LIST="5 20 50"
-        [ "$RS" = couette ] && RE_LIST="5 50"
-        echo "== the cure, $RS"
-        grep -v ',boundaryParticles' "$RESULTS/$CSVNAME.csv" > "$RESULTS/$CSVNAME.csv.new"
-        mv "$RESULTS/$CSVNAME.csv.new" "$RESULTS/$CSVNAME.csv"
-        cureVariants "$RS"
-        "$HERE/map" "$RESULTS/$CSVNAME.csv" "$RESULTS/$CSVNAME.png" \
-            "$RS: Reynolds number per variant (dx 2e-4; 160 s to Re 20, 48 s above; the cure 160 s)" 2> /dev/null ||
-            echo "run: map failed for $CSVNAME" >&2
-        unset CSVNAME
-    done
+    rerunRows "the cure" "boundaryParticles|boundaryParticlesTV|boundaryParticlesTVDD" cureVariants
 fi
-
-# The cure against the sound speed (a two-parameter map, c0 x Re), with REYNOLDS_CURE_C0=1:
-# boundaryParticlesTVDD at c0 x 0.5 and x 2 (p_b = rho0 c0^2 follows c0), rows appended to
-# results/reynolds<Scene>.csv (REYNOLDS_SCENES= skips the variants above).
 if [ $QUICK = 0 ] && [ "${REYNOLDS_CURE_C0:-0}" = 1 ]; then
-    for RS in poiseuille couette; do
-        TUTORIAL=$RS
-        CSVNAME=reynolds${RS^}
-        RE_LIST="5 20 50"
-        [ "$RS" = couette ] && RE_LIST="5 50"
-        echo "== the cure against c0, $RS"
-        grep -v ',boundaryParticlesTVDD_c0' "$RESULTS/$CSVNAME.csv" > "$RESULTS/$CSVNAME.csv.new"
-        mv "$RESULTS/$CSVNAME.csv.new" "$RESULTS/$CSVNAME.csv"
-        for f in 0.5 2; do
-            REYNOLDS_T=160 reynoldsVariant "$RS" "boundaryParticlesTVDD_c0x$f" "$f" "${RS}SPH" \
-                "system/sphSchemes:wallModel=boundaryParticles" "system/sphSchemes:noSlip=extrapolated" \
-                "system/sphSchemes:transportVelocity={ backgroundPressure @PB@; }" "system/sphSchemes:densityDiffusion=0.1"
-        done
-        "$HERE/map" "$RESULTS/$CSVNAME.csv" "$RESULTS/$CSVNAME.png" \
-            "$RS: Reynolds number per variant (dx 2e-4; 160 s to Re 20, 48 s above; the cure 160 s)" 2> /dev/null ||
-            echo "run: map failed for $CSVNAME" >&2
-        unset CSVNAME
-    done
+    rerunRows "the cure against c0" "boundaryParticlesTVDD_c0x[0-9.]+" cureC0Variants
 fi
 
 # Couette at Re 50 for the full 160 s (10 x the tutorial's 16 s), with REYNOLDS_COUETTE_LONG=1:

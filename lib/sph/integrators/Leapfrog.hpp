@@ -111,7 +111,8 @@ public:
         if constexpr (Scene::hasXsph)
             s["leapfrog.xsph"] = flattenRateField<Dim>(F, [](auto& r) -> auto& { return r.xsph; });
         if constexpr (Scene::hasTransport)
-            s["leapfrog.transport"] = flattenRateField<Dim>(F, [](auto& r) -> auto& { return r.transport; });
+            s["leapfrog.transport"] =
+                flattenRateField<Dim>(F, [](auto& r) -> auto& { return r.transport; });
         return s;
     }
 
@@ -126,16 +127,18 @@ public:
         const auto& d = c.get("leapfrog.drhodt", n);
         auto& F = scene.mutableRates();
         F.resize(n);
-        unflattenRateField<Dim>(c.get("leapfrog.dvdt", Dim * n), F, [](auto& r) -> auto& { return r.dvdt; });
+        unflattenRateField<Dim>(c.get("leapfrog.dvdt", Dim * n), F,
+                                [](auto& r) -> auto& { return r.dvdt; });
         for (std::size_t i = 0; i < n; ++i) F[i].drhodt = d[i];
         if constexpr (Scene::hasXsph)
-            unflattenRateField<Dim>(c.get("leapfrog.xsph", Dim * n), F, [](auto& r) -> auto& { return r.xsph; });
+            unflattenRateField<Dim>(c.get("leapfrog.xsph", Dim * n), F,
+                                    [](auto& r) -> auto& { return r.xsph; });
         if constexpr (Scene::hasTransport)
         {
             // A checkpoint written by a program without the transport velocity has no a_b^n: 0.
             if (c.has("leapfrog.transport"))
                 unflattenRateField<Dim>(c.get("leapfrog.transport", Dim * n), F,
-                          [](auto& r) -> auto& { return r.transport; });
+                                        [](auto& r) -> auto& { return r.transport; });
             else
                 for (auto& r : F) r.transport.setZero();
         }

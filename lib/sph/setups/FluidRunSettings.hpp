@@ -32,6 +32,18 @@ struct IsIntegratorChoice<I, std::void_t<decltype(std::declval<I&>().select(std:
     : std::true_type {};
 } // namespace detail
 
+// An entry of system/sphSchemes that only one wall treatment reads ('what' in the message) must
+// not come with another: it would be ignored silently.
+inline void onlyWithWalls(const io::Dictionary& schemes, const std::string& key,
+                          const std::string& walls, const std::string& what)
+{
+    if (!schemes.found(key)) return;
+    const std::string asked = schemes.get<std::string>("wallModel");
+    if (asked != walls)
+        schemes.fatal(key, "the case's walls are " + asked + ": " + key + " applies to " + what +
+                               " only");
+}
+
 struct FluidRunSettings : RunSettings
 {
     bool interfaceDensityEvolves = false;
@@ -48,16 +60,11 @@ struct FluidRunSettings : RunSettings
         s.readCommon<Model>(files, program, args);
         const auto& schemes = *s.schemes;
         s.timeIntegration = schemes.get<std::string>("timeIntegration");
+        onlyWithWalls(schemes, "interfaceDensity", "boundaryParticles", "boundary particles");
+        onlyWithWalls(schemes, "ghostVelocity", "ghostParticles", "ghostParticles walls");
         if (schemes.found("interfaceDensity"))
-        {
-            const std::string walls = schemes.get<std::string>("wallModel");
-            if (walls != "boundaryParticles")
-                schemes.fatal("interfaceDensity", "the case's walls are " + walls +
-                                                      ": interfaceDensity applies to boundary "
-                                                      "particles only");
             s.interfaceDensityEvolves =
                 schemes.getWord("interfaceDensity", {"fixed", "evolving"}) == "evolving";
-        }
         s.fluid = FluidProperties::read(files, nuElsewhere);
         s.readStart(files, program, args);
         return s;

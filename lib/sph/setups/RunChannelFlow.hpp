@@ -65,9 +65,6 @@ int runChannelFlow(int argc, char** argv, const std::string& program, ChannelDri
         ctx.schemes = &schemes;
 
         const std::string wallModel = schemes.template get<std::string>("wallModel");
-        if (wallModel != boundary::GhostWalls<2>::name && schemes.found("ghostVelocity"))
-            schemes.fatal("ghostVelocity", "the case's walls are " + wallModel +
-                                               ": ghostVelocity applies to ghostParticles walls only");
         if (wallModel == boundary::GhostWalls<2>::name && schemes.found("noSlip") &&
             schemes.getWord("noSlip", {"wallVelocity", "extrapolated"}) == "extrapolated")
             schemes.fatal("noSlip", "'noSlip extrapolated' needs boundary-particle walls (wallModel "
