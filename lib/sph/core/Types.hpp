@@ -10,8 +10,10 @@
 // ghost-wall tutorial), while the periodic hill's nine terms were inlined. So they are forced.
 #if defined(__GNUC__) || defined(__clang__)
 #define SPH_ALWAYS_INLINE inline __attribute__((always_inline))
+#define SPH_LAMBDA_INLINE __attribute__((always_inline))  // after a lambda's parameter list
 #else
 #define SPH_ALWAYS_INLINE inline
+#define SPH_LAMBDA_INLINE
 #endif
 
 namespace sph

@@ -31,8 +31,12 @@
 #include "sph/terms/FieldView.hpp"
 #include "sph/terms/PairGeometry.hpp"
 #include "sph/terms/TermContext.hpp"
+#include "sph/terms/TermHooks.hpp"
 
 #include <cmath>
+
+#include <string>
+#include <vector>
 
 namespace sph::terms
 {
@@ -41,7 +45,8 @@ class ArtificialStress
 {
 public:
     static constexpr const char* name = "artificialStress";
-    static constexpr bool needsW = true;
+    static constexpr unsigned hooks = hook::pair | hook::needsW;
+    static std::vector<std::string> keywords() { return {"artificialStress"}; }
 
     // 'kernelAtSpacing' = W(dx0, h).
     ArtificialStress(Real xi, int n, Real kernelAtSpacing, bool boundaryPairs = false)

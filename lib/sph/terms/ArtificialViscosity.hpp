@@ -15,6 +15,10 @@
 #include "sph/terms/FieldView.hpp"
 #include "sph/terms/PairGeometry.hpp"
 #include "sph/terms/TermContext.hpp"
+#include "sph/terms/TermHooks.hpp"
+
+#include <string>
+#include <vector>
 
 namespace sph::terms
 {
@@ -23,7 +27,8 @@ class ArtificialViscosity
 {
 public:
     static constexpr const char* name = "artificialViscosity";
-    static constexpr bool needsW = false;
+    static constexpr unsigned hooks = hook::pair;
+    static std::vector<std::string> keywords() { return {"artificialViscosity"}; }
 
     ArtificialViscosity(Real zeta1, Real zeta2, Real c0, Real h)
         : linear_(2.0 * zeta1 * c0 * h), quadratic_(2.0 * zeta2 * h * h), eta2_(0.01 * h * h),

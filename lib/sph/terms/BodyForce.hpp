@@ -7,6 +7,10 @@
 
 #include "sph/terms/PairGeometry.hpp"
 #include "sph/terms/TermContext.hpp"
+#include "sph/terms/TermHooks.hpp"
+
+#include <string>
+#include <vector>
 
 namespace sph::terms
 {
@@ -16,6 +20,8 @@ class BodyForce
 {
 public:
     static constexpr const char* name = "bodyForce";
+    static constexpr unsigned hooks = hook::particle;
+    static std::vector<std::string> keywords() { return {}; }
 
     explicit BodyForce(const Vec<Dim>& force) : force_(force) {}
 

@@ -8,6 +8,10 @@
 #include "sph/terms/FieldView.hpp"
 #include "sph/terms/PairGeometry.hpp"
 #include "sph/terms/TermContext.hpp"
+#include "sph/terms/TermHooks.hpp"
+
+#include <string>
+#include <vector>
 
 namespace sph::terms
 {
@@ -16,8 +20,8 @@ class ContinuityEquation
 {
 public:
     static constexpr const char* name = "continuity";
-    static constexpr bool needsW = false;
-    static constexpr bool changesDensity = true;
+    static constexpr unsigned hooks = hook::pair | hook::changesDensity;
+    static std::vector<std::string> keywords() { return {}; }
 
     template <int Dim>
     static ContinuityEquation fromCase(const TermContext<Dim>&) { return {}; }

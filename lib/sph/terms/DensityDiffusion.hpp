@@ -14,6 +14,10 @@
 #include "sph/terms/FieldView.hpp"
 #include "sph/terms/PairGeometry.hpp"
 #include "sph/terms/TermContext.hpp"
+#include "sph/terms/TermHooks.hpp"
+
+#include <string>
+#include <vector>
 
 namespace sph::terms
 {
@@ -22,8 +26,8 @@ class DensityDiffusion
 {
 public:
     static constexpr const char* name = "densityDiffusion";
-    static constexpr bool needsW = false;
-    static constexpr bool changesDensity = true;
+    static constexpr unsigned hooks = hook::pair | hook::changesDensity;
+    static std::vector<std::string> keywords() { return {"densityDiffusion"}; }
 
     DensityDiffusion(Real delta, Real h, Real c0) : coeff_(2.0 * delta * h * c0), eta2_(0.01 * h * h) {}
 

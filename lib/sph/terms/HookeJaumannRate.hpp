@@ -16,6 +16,10 @@
 #include "sph/terms/PairGeometry.hpp"
 #include "sph/terms/SolidFieldView.hpp"
 #include "sph/terms/TermContext.hpp"
+#include "sph/terms/TermHooks.hpp"
+
+#include <string>
+#include <vector>
 
 namespace sph::terms
 {
@@ -24,6 +28,10 @@ class HookeJaumannRate
 {
 public:
     static constexpr const char* name = "hookeJaumann";
+    static constexpr unsigned hooks = hook::finish;
+    static std::vector<std::string> keywords() { return {}; }
+    template <int D>
+    using Rate = StressRate<D>;
 
     explicit HookeJaumannRate(Real shearModulus) : mu_(shearModulus) {}
 
@@ -43,8 +51,9 @@ public:
                S * omega.transpose() + omega * S;
     }
 
-    template <int Dim>
-    void finish(const SolidFieldView<Dim>& f, std::size_t i, SolidRates<Dim>& rates) const
+    // R: a rate record with VelocityGradientRate (grad v, summed) and StressRate (dS/dt).
+    template <int Dim, class R>
+    void finish(const SolidFieldView<Dim>& f, std::size_t i, R& rates) const
     {
         rates.dSdt = rate<Dim>(rates.gradV, f.S[i]);
     }

@@ -19,11 +19,16 @@
 //                             noSlip    wallVelocity;  // seed §4.2 (default) | extrapolated
 #pragma once
 
+#include "sph/core/FatalError.hpp"
 #include "sph/terms/FieldView.hpp"
 #include "sph/terms/PairGeometry.hpp"
 #include "sph/terms/TermContext.hpp"
+#include "sph/terms/TermHooks.hpp"
 
 #include <algorithm>
+
+#include <string>
+#include <vector>
 
 namespace sph::terms
 {
@@ -32,7 +37,8 @@ class MorrisViscosity
 {
 public:
     static constexpr const char* name = "Morris";
-    static constexpr bool needsW = false;
+    static constexpr unsigned hooks = hook::pair | hook::check;
+    static std::vector<std::string> keywords() { return {"viscosity", "noSlip"}; }
 
     MorrisViscosity(Real dynamicViscosity, Real h, bool extrapolateAtWalls = false)
         : twoMu_(2.0 * dynamicViscosity), eta2_(0.01 * h * h), extrapolate_(extrapolateAtWalls)
@@ -63,6 +69,17 @@ public:
             return;
         }
         rates.dvdt += coeff * (f.v[i] - f.viscousVelocity(j));
+    }
+
+    // 'noSlip extrapolated' needs each particle's distance from the walls.
+    template <int Dim>
+    void check(const ParticleSet<Dim>& ps) const
+    {
+        if (extrapolate_ && ps.wallDistance.empty())
+            throw FatalError("system/sphSchemes: 'noSlip extrapolated' needs the distances of the "
+                             "particles from the walls, which this application's walls do not "
+                             "provide; use 'noSlip wallVelocity' (ghost walls are no-slip by "
+                             "construction)");
     }
 
     bool extrapolatesAtWalls() const { return extrapolate_; }

@@ -6,6 +6,10 @@
 #include "sph/terms/FieldView.hpp"
 #include "sph/terms/PairGeometry.hpp"
 #include "sph/terms/TermContext.hpp"
+#include "sph/terms/TermHooks.hpp"
+
+#include <string>
+#include <vector>
 
 namespace sph::terms
 {
@@ -14,7 +18,8 @@ class PressureGradient
 {
 public:
     static constexpr const char* name = "pressure";
-    static constexpr bool needsW = false;
+    static constexpr unsigned hooks = hook::pair;
+    static std::vector<std::string> keywords() { return {}; }
 
     template <int Dim>
     static PressureGradient fromCase(const TermContext<Dim>&) { return {}; }

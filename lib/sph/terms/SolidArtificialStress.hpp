@@ -19,9 +19,13 @@
 #include "sph/terms/PairGeometry.hpp"
 #include "sph/terms/SolidFieldView.hpp"
 #include "sph/terms/TermContext.hpp"
+#include "sph/terms/TermHooks.hpp"
 
 #include <Eigen/Eigenvalues>
 #include <cmath>
+
+#include <string>
+#include <vector>
 
 namespace sph::terms
 {
@@ -30,7 +34,8 @@ class SolidArtificialStress
 {
 public:
     static constexpr const char* name = "solidArtificialStress";
-    static constexpr bool needsW = true;
+    static constexpr unsigned hooks = hook::pair | hook::needsW;
+    static std::vector<std::string> keywords() { return {"artificialStress"}; }
 
     SolidArtificialStress(Real xi, int n, Real kernelAtSpacing)
         : xi_(xi), n_(n), invW0_(1.0 / kernelAtSpacing)

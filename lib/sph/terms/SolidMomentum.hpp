@@ -22,6 +22,10 @@
 #include "sph/terms/PairGeometry.hpp"
 #include "sph/terms/SolidFieldView.hpp"
 #include "sph/terms/TermContext.hpp"
+#include "sph/terms/TermHooks.hpp"
+
+#include <string>
+#include <vector>
 
 namespace sph::terms
 {
@@ -30,7 +34,8 @@ class SolidMomentum
 {
 public:
     static constexpr const char* name = "solidMomentum";
-    static constexpr bool needsW = false;
+    static constexpr unsigned hooks = hook::pair;
+    static std::vector<std::string> keywords() { return {}; }
 
     template <int Dim>
     static SolidMomentum fromCase(const TermContext<Dim>&) { return {}; }

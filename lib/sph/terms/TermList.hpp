@@ -2,27 +2,37 @@
 // (a C++17 fold expression over the pack). A term a scene's Model does not list is not in
 // that scene's binary and costs nothing; W(r) is evaluated only if some listed term needs it.
 //
-// A term provides any of
-//   void pair(const FieldView<Dim>&, i, j, const PairGeometry<Dim>&, Rates<Dim>&) const;
-//   void particle(i, Rates<Dim>&) const;        // once per particle, outside the pair loop
-//   void finish(const Fields&, i, Rates&) const; // once per particle after all pair sums,
-//                                                // with the fields (e.g. the Jaumann stress rate
-//                                                // from the summed velocity gradient)
-// and declares 'static constexpr bool needsW' if it has pair(); a pair term that changes only
-// the density declares 'static constexpr bool changesDensity = true' (a particle that does not
-// move gets only those). The field view may be a
-// scene's extension of FieldView (SolidFieldView adds the stress tensors), the rates an
-// extension of Rates; a term takes the most general types it needs.
+// The contract of a term (checked at compile time by checkContract, called by the scene with
+// its field view F and rate record R; a hook that is declared but not callable, or callable but
+// not declared, is a compile error naming the hook):
+//   static constexpr const char* name;                 // for logs and tables
+//   static constexpr unsigned hooks = hook::pair | ...; // the hooks it has, and their needs
+//   static std::vector<std::string> keywords();         // the system/sphSchemes entries it reads
+//   static T fromCase(const TermContext<Dim>&);         // builds itself from the case
+//   template <int Dim> using Rate = SomeRate<Dim>;      // optional: a field of the rate record
+// and, as its hooks declare,
+//   hook::pair      void pair(const F&, i, j, const PairGeometry<Dim>&, R&) const;
+//                   (+ hook::needsW if it reads W(r); + hook::changesDensity if it changes only
+//                   the density: a particle that does not move gets only those)
+//   hook::particle  void particle(i, R&) const;       // once per particle, outside the pair loop
+//   hook::finish    void finish(const F&, i, R&) const; // once per particle after the pair sums
+//                                                   // (the Jaumann stress rate from grad v)
+//   hook::check     void check(const ParticleSet<Dim>&) const; // at set-up: throws FatalError
+//                                                   // if the particles lack what it needs
+// A term takes the most general field view and rate field it needs (FieldView<Dim>, Rates<Dim>,
+// XsphRate<Dim>, ...): the scene's composed record converts to each.
 #pragma once
 
 #include "sph/terms/FieldView.hpp"
 #include "sph/terms/PairGeometry.hpp"
 #include "sph/terms/TermContext.hpp"
+#include "sph/terms/TermHooks.hpp"
 
 #include <string>
 #include <tuple>
 #include <type_traits>
 #include <utility>
+#include <vector>
 
 namespace sph::terms
 {
@@ -30,28 +40,54 @@ namespace sph::terms
 namespace detail
 {
 template <class T, class = void>
-struct HasPair : std::false_type {};
+struct DeclaresHooks : std::false_type {};
 template <class T>
-struct HasPair<T, std::void_t<decltype(T::needsW)>> : std::true_type {};
+struct DeclaresHooks<T, std::void_t<decltype(T::hooks)>> : std::true_type {};
 
 template <class T, class = void>
-struct HasParticle : std::false_type {};
+struct DeclaresKeywords : std::false_type {};
 template <class T>
-struct HasParticle<T, std::void_t<decltype(&T::particle)>> : std::true_type {};
+struct DeclaresKeywords<T, std::void_t<decltype(std::vector<std::string>(T::keywords()))>>
+    : std::true_type {};
+
+template <class T, class = void>
+struct DeclaresName : std::false_type {};
+template <class T>
+struct DeclaresName<T, std::void_t<decltype(static_cast<const char*>(T::name))>> : std::true_type {};
+
+template <class T, class F, class G, class R, class = void>
+struct PairCallable : std::false_type {};
+template <class T, class F, class G, class R>
+struct PairCallable<T, F, G, R,
+                    std::void_t<decltype(std::declval<const T&>().pair(
+                        std::declval<const F&>(), std::size_t(), std::size_t(),
+                        std::declval<const G&>(), std::declval<R&>()))>> : std::true_type {};
+
+template <class T, class R, class = void>
+struct ParticleCallable : std::false_type {};
+template <class T, class R>
+struct ParticleCallable<T, R,
+                        std::void_t<decltype(std::declval<const T&>().particle(
+                            std::size_t(), std::declval<R&>()))>> : std::true_type {};
 
 template <class T, class F, class R, class = void>
-struct HasFinish : std::false_type {};
+struct FinishCallable : std::false_type {};
 template <class T, class F, class R>
-struct HasFinish<T, F, R,
-                 std::void_t<decltype(std::declval<const T&>().finish(
-                     std::declval<const F&>(), std::size_t(), std::declval<R&>()))>>
+struct FinishCallable<T, F, R,
+                      std::void_t<decltype(std::declval<const T&>().finish(
+                          std::declval<const F&>(), std::size_t(), std::declval<R&>()))>>
+    : std::true_type {};
+
+template <class T, class P, class = void>
+struct CheckCallable : std::false_type {};
+template <class T, class P>
+struct CheckCallable<T, P, std::void_t<decltype(std::declval<const T&>().check(std::declval<const P&>()))>>
     : std::true_type {};
 
 template <class T>
-constexpr bool needsW()
+constexpr bool declares(unsigned h)
 {
-    if constexpr (HasPair<T>::value) return T::needsW;
-    else return false;
+    return (T::hooks & h) != 0;
 }
 
 template <class T, class = void>
@@ -63,23 +99,73 @@ struct HasActive<T, std::void_t<decltype(std::declval<const T&>().active())>> : 
 template <class T>
 bool wantsW(const T& term)
 {
-    if constexpr (!needsW<T>()) return false;
+    if constexpr (!declares<T>(hook::needsW)) return false;
     else if constexpr (HasActive<T>::value) return term.active();
     else return true;
 }
 
-template <class T, class = void>
-struct ChangesDensity : std::false_type {};
-template <class T>
-struct ChangesDensity<T, std::void_t<decltype(T::changesDensity)>>
-    : std::bool_constant<T::changesDensity> {};
+// The contract of one term with the scene's field view F and rate record R.
+template <class T, class F, int Dim, class R>
+constexpr bool checkTerm()
+{
+    static_assert(DeclaresName<T>::value, "a term must declare 'static constexpr const char* name'");
+    static_assert(DeclaresHooks<T>::value,
+                  "a term must declare 'static constexpr unsigned hooks' (hook::pair | ...)");
+    static_assert(DeclaresKeywords<T>::value,
+                  "a term must declare 'static std::vector<std::string> keywords()' (the "
+                  "system/sphSchemes entries it reads; {} if none)");
+    constexpr bool pairOk = PairCallable<T, F, PairGeometry<Dim>, R>::value;
+    static_assert(!declares<T>(hook::pair) || pairOk,
+                  "a term declares hook::pair but has no pair(fields, i, j, geometry, rates) "
+                  "callable with the scene's field view and rate record (misspelt hook? wrong "
+                  "argument types? a rate field the term does not declare?)");
+    static_assert(declares<T>(hook::pair) || !pairOk,
+                  "a term has a pair(...) hook but does not declare hook::pair in 'hooks'");
+    static_assert(declares<T>(hook::pair) || !declares<T>(hook::needsW | hook::changesDensity),
+                  "hook::needsW and hook::changesDensity qualify a pair hook: declare hook::pair");
+    constexpr bool particleOk = ParticleCallable<T, R>::value;
+    static_assert(!declares<T>(hook::particle) || particleOk,
+                  "a term declares hook::particle but has no particle(i, rates) callable with the "
+                  "scene's rate record (misspelt hook?)");
+    static_assert(declares<T>(hook::particle) || !particleOk,
+                  "a term has a particle(...) hook but does not declare hook::particle in 'hooks'");
+    constexpr bool finishOk = FinishCallable<T, F, R>::value;
+    static_assert(!declares<T>(hook::finish) || finishOk,
+                  "a term declares hook::finish but has no finish(fields, i, rates) callable with "
+                  "the scene's field view and rate record (misspelt hook?)");
+    static_assert(declares<T>(hook::finish) || !finishOk,
+                  "a term has a finish(...) hook but does not declare hook::finish in 'hooks'");
+    constexpr bool checkOk = CheckCallable<T, ParticleSet<Dim>>::value;
+    static_assert(!declares<T>(hook::check) || checkOk,
+                  "a term declares hook::check but has no check(particles) (misspelt hook?)");
+    static_assert(declares<T>(hook::check) || !checkOk,
+                  "a term has a check(...) hook but does not declare hook::check in 'hooks'");
+    static_assert(T::hooks != 0, "a term must declare at least one hook");
+    return true;
+}
 } // namespace detail
 
 template <class... Terms>
 class TermList
 {
 public:
-    static constexpr bool needsW = (detail::needsW<Terms>() || ... || false);
+    static constexpr bool needsW = (detail::declares<Terms>(hook::needsW) || ... || false);
+
+    // The contract of every listed term with the scene's field view F and rate record R
+    // (compile time; see the header).
+    template <class F, int Dim, class R>
+    static constexpr bool checkContract()
+    {
+        return (detail::checkTerm<Terms, F, Dim, R>() && ... && true);
+    }
+
+    // The system/sphSchemes entries the listed terms read (with repeats: two terms may share one).
+    static std::vector<std::string> keywords()
+    {
+        std::vector<std::string> all;
+        (appendKeywords<Terms>(all), ...);
+        return all;
+    }
 
     explicit TermList(Terms... terms) : terms_(std::move(terms)...) {}
 
@@ -132,6 +218,22 @@ public:
         std::apply([&](const auto&... term) { (finishOne(term, f, i, rates), ...); }, terms_);
     }
 
+    // At set-up: every term's requirements on the particle set (hook::check).
+    template <int Dim>
+    void check(const ParticleSet<Dim>& ps) const
+    {
+        std::apply([&](const auto&... term) { (checkOne(term, ps), ...); }, terms_);
+    }
+
+    // Whether a listed term that declares the rate field Field is switched on in this case (a
+    // term without active() always is): the scene then uses the field (the transport offset).
+    template <class Field>
+    bool fieldActive() const
+    {
+        return std::apply([](const auto&... term) { return (fieldActiveOne<Field>(term) || ... || false); },
+                          terms_);
+    }
+
     template <class T>
     T& get() { return std::get<T>(terms_); }
     template <class T>
@@ -146,6 +248,12 @@ public:
     }
 
 private:
+    template <class T>
+    static void appendKeywords(std::vector<std::string>& all)
+    {
+        for (auto& k : T::keywords()) all.push_back(k);
+    }
+
     template <class F, int Dim, class R, std::size_t... I>
     SPH_ALWAYS_INLINE void pairAll(const F& f, std::size_t i, std::size_t j, const PairGeometry<Dim>& g,
                                    R& rates, std::index_sequence<I...>) const
@@ -165,26 +273,41 @@ private:
     SPH_ALWAYS_INLINE static void pairOne(const T& term, const F& f, std::size_t i, std::size_t j,
                                           const PairGeometry<Dim>& g, R& rates)
     {
-        if constexpr (detail::HasPair<T>::value) term.pair(f, i, j, g, rates);
+        if constexpr (detail::declares<T>(hook::pair)) term.pair(f, i, j, g, rates);
     }
 
     template <class T, class F, int Dim, class R>
     SPH_ALWAYS_INLINE static void densityPairOne(const T& term, const F& f, std::size_t i,
                                                  std::size_t j, const PairGeometry<Dim>& g, R& rates)
     {
-        if constexpr (detail::ChangesDensity<T>::value) term.pair(f, i, j, g, rates);
+        if constexpr (detail::declares<T>(hook::changesDensity)) term.pair(f, i, j, g, rates);
+    }
+
+    template <class T, int Dim>
+    static void checkOne(const T& term, const ParticleSet<Dim>& ps)
+    {
+        if constexpr (detail::declares<T>(hook::check)) term.check(ps);
+    }
+
+    template <class Field, class T>
+    static bool fieldActiveOne(const T& term)
+    {
+        if constexpr (!detail::HasRate<T>::value) return false;
+        else if constexpr (!std::is_same_v<typename T::template Rate<Field::dim>, Field>) return false;
+        else if constexpr (detail::HasActive<T>::value) return term.active();
+        else return true;
     }
 
     template <class T, class R>
     static void particleOne(const T& term, std::size_t i, R& rates)
     {
-        if constexpr (detail::HasParticle<T>::value) term.particle(i, rates);
+        if constexpr (detail::declares<T>(hook::particle)) term.particle(i, rates);
     }
 
     template <class T, class F, class R>
     static void finishOne(const T& term, const F& f, std::size_t i, R& rates)
     {
-        if constexpr (detail::HasFinish<T, F, R>::value) term.finish(f, i, rates);
+        if constexpr (detail::declares<T>(hook::finish)) term.finish(f, i, rates);
     }
 
     std::tuple<Terms...> terms_;

@@ -36,8 +36,12 @@
 #include "sph/terms/FieldView.hpp"
 #include "sph/terms/PairGeometry.hpp"
 #include "sph/terms/TermContext.hpp"
+#include "sph/terms/TermHooks.hpp"
 
 #include <cmath>
+
+#include <string>
+#include <vector>
 
 namespace sph::terms
 {
@@ -46,7 +50,10 @@ class TransportVelocity
 {
 public:
     static constexpr const char* name = "transportVelocity";
-    static constexpr bool needsW = false;
+    static constexpr unsigned hooks = hook::pair;
+    static std::vector<std::string> keywords() { return {"transportVelocity"}; }
+    template <int D>
+    using Rate = TransportRate<D>;
 
     explicit TransportVelocity(Real backgroundPressure, bool momentumCorrection = false)
         : pb_(backgroundPressure), momentumCorrection_(momentumCorrection)
@@ -80,9 +87,10 @@ public:
         return TransportVelocity(pb, momentumCorrection);
     }
 
-    template <int Dim>
+    // R: a rate record with TransportRate (a_b) and Rates (the momentum correction's dv/dt).
+    template <int Dim, class R>
     void pair(const FieldView<Dim>& f, std::size_t i, std::size_t j, const PairGeometry<Dim>& g,
-              RatesWithTransport<Dim>& rates) const
+              R& rates) const
     {
         if (pb_ == 0.0) return;
         const Real Vi = f.m[i] / f.rho[i];

@@ -29,9 +29,13 @@
 #include "sph/terms/FieldView.hpp"
 #include "sph/terms/PairGeometry.hpp"
 #include "sph/terms/TermContext.hpp"
+#include "sph/terms/TermHooks.hpp"
 
 #include <cmath>
 #include <string>
+
+#include <string>
+#include <vector>
 
 namespace sph::terms
 {
@@ -40,7 +44,10 @@ class VelocityGradient
 {
 public:
     static constexpr const char* name = "velocityGradient";
-    static constexpr bool needsW = false;
+    static constexpr unsigned hooks = hook::pair | hook::finish;
+    static std::vector<std::string> keywords() { return {"velocityGradient"}; }
+    template <int D>
+    using Rate = VelocityGradientRate<D>;
 
     explicit VelocityGradient(bool corrected = false, bool momentum = false)
         : corrected_(corrected || momentum), momentum_(momentum)
@@ -58,7 +65,7 @@ public:
 
     template <int Dim>
     void pair(const FieldView<Dim>& f, std::size_t i, std::size_t j, const PairGeometry<Dim>& g,
-              SolidRates<Dim>& rates) const
+              VelocityGradientRate<Dim>& rates) const
     {
         const Real Vj = f.m[j] / f.rho[j];
         rates.gradV.noalias() += Vj * ((f.v[j] - f.v[i]) * g.gradW.transpose());
@@ -66,7 +73,7 @@ public:
     }
 
     template <class F, int Dim>
-    void finish(const F&, std::size_t, SolidRates<Dim>& rates) const
+    void finish(const F&, std::size_t, VelocityGradientRate<Dim>& rates) const
     {
         if (!corrected_) return;
         rates.gradV = rates.gradV * normalisationInverse<Dim>(rates.gradVNormalisation);

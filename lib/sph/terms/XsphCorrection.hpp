@@ -1,7 +1,7 @@
 // XsphCorrection: Monaghan's XSPH particle-motion correction, seed paper eq. (22),
 //   dr_i/dt = v_i + epsilon sum_j 2 m_j (v_j - v_i) / (rho_i + rho_j) W_ij,
 // 0 <= epsilon <= 1. Only the position moves with the smoothed velocity; v itself, and so the
-// momentum, is unchanged (PHYSICS-NOTES). A Model that lists this term gets RatesWithXsph.
+// momentum, is unchanged (PHYSICS-NOTES). A scene whose Model lists this term stores the correction (XsphRate).
 //
 // Usage (system/sphSchemes):  xsph 0.5;    // epsilon; 0 or off switches it off
 #pragma once
@@ -9,6 +9,10 @@
 #include "sph/terms/FieldView.hpp"
 #include "sph/terms/PairGeometry.hpp"
 #include "sph/terms/TermContext.hpp"
+#include "sph/terms/TermHooks.hpp"
+
+#include <string>
+#include <vector>
 
 namespace sph::terms
 {
@@ -17,7 +21,10 @@ class XsphCorrection
 {
 public:
     static constexpr const char* name = "xsph";
-    static constexpr bool needsW = true;
+    static constexpr unsigned hooks = hook::pair | hook::needsW;
+    static std::vector<std::string> keywords() { return {"xsph"}; }
+    template <int D>
+    using Rate = XsphRate<D>;
 
     explicit XsphCorrection(Real epsilon) : epsilon_(epsilon) {}
 
@@ -36,7 +43,7 @@ public:
 
     template <int Dim>
     void pair(const FieldView<Dim>& f, std::size_t i, std::size_t j, const PairGeometry<Dim>& g,
-              RatesWithXsph<Dim>& rates) const
+              XsphRate<Dim>& rates) const
     {
         if (epsilon_ == 0.0) return;
         rates.xsph += (epsilon_ * 2.0 * f.m[j] / (f.rho[i] + f.rho[j]) * g.W) * (f.v[j] - f.v[i]);

@@ -4,6 +4,7 @@
 #define BOOST_TEST_MODULE testFluidScene
 #include <boost/test/unit_test.hpp>
 
+#include "sph/terms/XsphCorrection.hpp"
 #include "sph/boundary/GhostWalls.hpp"
 #include "sph/eos/Tait.hpp"
 #include "sph/integrators/PredictorCorrector.hpp"
@@ -221,7 +222,7 @@ BOOST_AUTO_TEST_CASE(memoryUseCountsEveryFieldTheSceneAllocates)
     const auto rates = group("rates");
     BOOST_TEST(rates.fields.size() == 1u);
     BOOST_TEST(rates.bytes() >= n * sizeof(terms::Rates<2>));
-    BOOST_TEST(sizeof(terms::Rates<2>) < sizeof(terms::RatesWithXsph<2>));
+    BOOST_TEST(sizeof(terms::Rates<2>) < sizeof(terms::ComposeRates<2, terms::XsphCorrection>));
     BOOST_TEST(rates.fields[0].name == "dvdt,drhodt");
     BOOST_TEST(group("cells").bytes() >= n * sizeof(std::size_t));
 

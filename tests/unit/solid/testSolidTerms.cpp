@@ -12,6 +12,7 @@
 #include "sph/solid/ElasticMaterial.hpp"
 #include "sph/terms/ArtificialViscosity.hpp"
 #include "sph/terms/HookeJaumannRate.hpp"
+#include "sph/terms/XsphCorrection.hpp"
 #include "sph/terms/PressureGradient.hpp"
 #include "sph/terms/SolidArtificialStress.hpp"
 #include "sph/terms/SolidMomentum.hpp"
@@ -63,10 +64,11 @@ struct SolidParticles
         g.W = W.value(g.r);
         return g;
     }
+    using SolidRates2 = ComposeRates<2, VelocityGradient, XsphCorrection, HookeJaumannRate>;
     template <class Term>
-    SolidRates<2> sum(const Term& t, std::size_t i) const
+    SolidRates2 sum(const Term& t, std::size_t i) const
     {
-        SolidRates<2> r;
+        SolidRates2 r;
         const auto f = view();
         for (std::size_t j = 0; j < ps.size(); ++j)
         {
@@ -375,7 +377,7 @@ BOOST_AUTO_TEST_CASE(correctedMomentumIsTheAdjointOfTheCorrectedGradient)
         Real work = 0, power = 0;
         for (std::size_t i = 0; i < n; ++i)
         {
-            SolidRates<2> r;
+            ComposeRates<2, VelocityGradient, XsphCorrection, HookeJaumannRate> r;
             for (std::size_t j = 0; j < n; ++j)
             {
                 if (j == i) continue;

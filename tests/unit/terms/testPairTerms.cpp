@@ -183,7 +183,7 @@ BOOST_AUTO_TEST_CASE(xsphMovesPositionTowardsNeighbourVelocity)
     TwoParticles c(Vec<2>(1.0, 0.4), Vec<2>(1.0, 0.0), Vec<2>(0.0, 1.0), 0, 0);
     XsphCorrection xsph(0.5);
     FieldView<2> f(c.ps);
-    RatesWithXsph<2> r;
+    ComposeRates<2, XsphCorrection> r;
     xsph.pair(f, 0, 1, c.geometry(0, 1), r);
     const Vec<2> expected =
         0.5 * 2 * c.ps.m[1] / (1000.0 + 1002.0) * c.W.value(c.geometry(0, 1).r) * (c.ps.v[1] - c.ps.v[0]);

@@ -233,7 +233,7 @@ BOOST_AUTO_TEST_CASE(pairSumsWrittenOut)
     f.transportOffset = offset.data();
     const double Vi = 1.0 / 1000.0, Vj = 1.2 / 1010.0, weight = (Vi * Vi + Vj * Vj) / 1.0;
 
-    terms::RatesWithTransport<2> plain, corrected;
+    terms::ComposeRates<2, terms::TransportVelocity> plain, corrected;
     terms::TransportVelocity(pb).pair(f, 0, 1, g, plain);
     terms::TransportVelocity(pb, true).pair(f, 0, 1, g, corrected);
     const Vec<2> ab = -pb * weight * g.gradW;

@@ -1,0 +1,322 @@
+// Scene<Model, Material>: one SPH scene, fluid or solid, assembled at compile time from a Model
+// (a struct of type aliases naming the kernel, equation of state, term list, wall treatment and
+// integrator of one application) and its material (materials/WeaklyCompressibleFluid: Tait
+// pressure with the wall floor; materials/ElasticSolid: the stress and its rates). The scene
+// names no term: its rate record is composed from the fields the terms declare
+// (terms/Rates.hpp), the terms' contract is checked at compile time (terms/TermList.hpp), and
+// everything a material does differently is asked of the material.
+//
+// One evaluation of the rates (computeRates) is, in order:
+//   1. the material's state from the particles' (pressure; for a solid also sigma / rho^2, ...),
+//   2. ghosts rebuilt from the new state (boundary),
+//   3. cell list rebuilt (counting sort) over real particles and ghosts; the material's pass
+//      before the pair loop, if any (the solid's kernel normalisation),
+//   4. ONE fused neighbour loop (neighbour/PairLoop.hpp) in gather form: each real particle
+//      sums all listed pair terms over its neighbours, then adds the per-particle and finish
+//      terms. Each particle writes only its own rates, so OpenMP needs no atomics and results
+//      are bit-identical for any thread count. A particle that does not move sums only the
+//      density terms (or nothing, when its density is fixed), as its material says; W(r) is
+//      evaluated only when a term that is on needs it.
+#pragma once
+
+#include "sph/core/FatalError.hpp"
+#include "sph/core/MemoryUse.hpp"
+#include "sph/core/Types.hpp"
+#include "sph/io/Checkpoint.hpp"
+#include "sph/materials/WeaklyCompressibleFluid.hpp"
+#include "sph/neighbour/CellList.hpp"
+#include "sph/neighbour/Domain.hpp"
+#include "sph/neighbour/PairLoop.hpp"
+#include "sph/particles/ParticleSet.hpp"
+#include "sph/terms/PairGeometry.hpp"
+#include "sph/terms/Rates.hpp"
+
+#include <cmath>
+#include <cstddef>
+#include <type_traits>
+#include <utility>
+#include <vector>
+
+namespace sph
+{
+
+namespace detail
+{
+template <class Terms>
+struct RecordOf;
+template <template <class...> class List, class... Terms>
+struct RecordOf<List<Terms...>>
+{
+    template <int Dim>
+    using type = terms::ComposeRates<Dim, Terms...>;
+};
+} // namespace detail
+
+template <class Model, class Material>
+class Scene
+{
+public:
+    static constexpr int Dim = Model::dim;
+    using Kernel = typename Model::Kernel;
+    using Eos = typename Model::Eos;
+    using Terms = typename Model::Terms;
+    using Boundary = typename Model::Boundary;
+    using FieldView = typename Material::FieldView;
+    // d v/dt, d rho/dt and every field the listed terms declare.
+    using SceneRates = typename detail::RecordOf<Terms>::template type<Dim>;
+    // What moves a particle besides v (the integrators read these): the XSPH correction and the
+    // transport velocity's offset, where a listed term declares them.
+    static constexpr bool hasXsph = std::is_base_of_v<terms::XsphRate<Dim>, SceneRates>;
+    static constexpr bool hasTransport = std::is_base_of_v<terms::TransportRate<Dim>, SceneRates>;
+    static_assert(Terms::template checkContract<FieldView, Dim, SceneRates>(),
+                  "the Model's terms do not keep the term contract (terms/TermList.hpp)");
+
+    // A fluid: the material is built from the equation of state.
+    template <class M = Material,
+              std::enable_if_t<std::is_constructible_v<M, const Eos&>, int> = 0>
+    Scene(ParticleSet<Dim> particles, Domain<Dim> domain, Kernel kernel, Eos eos, Terms terms,
+          Boundary boundary)
+        : particles_(std::move(particles)), domain_(domain), kernel_(kernel), eos_(eos),
+          terms_(std::move(terms)), boundary_(std::move(boundary)), material_(eos)
+    {
+        terms_.check(particles_);
+        material_.updateState(particles_, terms_);
+    }
+
+    // A solid: the material also holds each particle's body label.
+    template <class M = Material,
+              std::enable_if_t<std::is_constructible_v<M, const Eos&, std::size_t, std::vector<int>>,
+                               int> = 0>
+    Scene(ParticleSet<Dim> particles, std::vector<int> body, Domain<Dim> domain, Kernel kernel,
+          Eos eos, Terms terms, Boundary boundary)
+        : particles_(std::move(particles)), domain_(domain), kernel_(kernel), eos_(eos),
+          terms_(std::move(terms)), boundary_(std::move(boundary)),
+          material_(eos, particles_.realCount(), std::move(body))
+    {
+        terms_.check(particles_);
+        material_.updateState(particles_, terms_);
+    }
+
+    // Evaluate the rates of every real particle at 'time'.
+    void computeRates(Real /*time*/)
+    {
+        material_.updateState(particles_, terms_);
+        boundary_.update(particles_, kernel_.support());
+        cells_.build(particles_.x, particles_.size(), domain_, kernel_.support());
+        FieldView f = material_.fieldView(particles_);
+        material_.beforePairs(particles_, cells_, domain_, kernel_, f);
+        if constexpr (hasTransport)
+            if (terms_.template fieldActive<terms::TransportRate<Dim>>())
+                f.transportOffset = updateTransportOffset();
+        rates_.resize(particles_.realCount());
+        const Real support2 = kernel_.support() * kernel_.support();
+        const bool wantsW = Terms::needsW && terms_.wantsW();
+
+        forEachNeighbourhood(cells_, particles_.realCount(), [&](std::size_t i, const auto& near) {
+            SceneRates r;
+            const materials::PairSums sums = material_.pairSums(particles_, i);
+            if (sums == materials::PairSums::None)
+            {
+                rates_[i] = r;
+                return;
+            }
+            const bool all = sums == materials::PairSums::All;
+            terms::PairGeometry<Dim> g;
+            near.forEachWithin(f.x, domain_, f.x[i], support2,
+                               [&](std::size_t j, const Vec<Dim>& rij, Real r2) SPH_LAMBDA_INLINE {
+                                   g.rij = rij;
+                                   g.r2 = r2;
+                                   g.r = std::sqrt(r2);
+                                   g.gradW = kernel_.gradient(g.rij, g.r);
+                                   if (!all)
+                                   {
+                                       terms_.densityPair(f, i, j, g, r);
+                                       return;
+                                   }
+                                   if constexpr (Terms::needsW)
+                                       if (wantsW) g.W = kernel_.value(g.r);
+                                   terms_.pair(f, i, j, g, r);
+                               });
+            if (all)
+            {
+                terms_.particle(i, r);
+                terms_.finish(f, i, r);
+            }
+            rates_[i] = r;
+        });
+    }
+
+    // Reorder the real particles by cell so neighbours sit close in memory (ids are kept; the
+    // material's own fields and the rates move with their particles: the leapfrog's next kick
+    // uses the rates).
+    void sortByCell()
+    {
+        particles_.clearGhosts();
+        Cells cl;  // the loop's own cells, so each row range is contiguous in memory
+        cl.build(particles_.x, particles_.realCount(), domain_, kernel_.support());
+        particles_.permuteReal(cl.sortedIndex());
+        material_.permute(cl.sortedIndex());
+        if (rates_.size() == particles_.realCount())
+            ParticleSet<Dim>::permuteField(rates_, cl.sortedIndex());
+    }
+
+    // Integrator interface.
+    ParticleSet<Dim>& particles() { return particles_; }
+    const ParticleSet<Dim>& particles() const { return particles_; }
+    const std::vector<SceneRates>& rates() const { return rates_; }
+    std::vector<SceneRates>& mutableRates() { return rates_; }  // a restart's (Leapfrog)
+    // dr/dt: the velocity, plus the XSPH correction where a term declares it (seed eq. 22),
+    // plus the transport velocity's offset dt/2 a_b where one does (TransportVelocity).
+    Vec<Dim> positionRate(std::size_t i) const
+    {
+        if constexpr (hasTransport && hasXsph)
+            return particles_.v[i] + rates_[i].xsph + transportOffsetOf(i);
+        else if constexpr (hasTransport) return particles_.v[i] + transportOffsetOf(i);
+        else if constexpr (hasXsph) return particles_.v[i] + rates_[i].xsph;
+        else return particles_.v[i];
+    }
+    // The integrator announces each step's dt before it moves the particles: the transport
+    // velocity's offset is dt/2 a_b (Adami et al. 2013's half-step kick of the transport velocity).
+    void beginStep(Real dt) { stepDt_ = dt; }
+    // v~ - v of every particle and ghost at the last evaluation (empty with the term off).
+    const std::vector<Vec<Dim>>& transportOffset() const { return transportOffset_; }
+    bool movesParticle(std::size_t i) const { return material_.moves(particles_, i); }
+    bool evolvesDensity(std::size_t i) const { return material_.evolvesDensity(particles_, i); }
+    // With sliding walls on, a boundary particle moves at its own (prescribed, constant)
+    // velocity: the rows of a plate sliding along itself (couetteSPH's upper wall). A wall at
+    // rest has v = 0 and so stays where it is either way.
+    bool slidesParticle(std::size_t i) const { return slidingWalls_ && !movesParticle(i); }
+    void slideWalls(bool slide) { slidingWalls_ = slide; }
+    void wrap(Vec<Dim>& x) const { domain_.wrap(x); }
+
+    // The scene's per-particle storage (ghosts included), for the log's "Memory" line.
+    MemoryUse memoryUse() const
+    {
+        MemoryGroup rates{"rates", {}};
+        rates.add(SceneRates::fieldNames(), rates_);
+        if (!transportOffset_.empty()) rates.add("transportOffset", transportOffset_);
+        MemoryUse use{particles_.memoryUse(), rates, cells_.memoryUse()};
+        material_.addMemoryUse(use);
+        return use;
+    }
+
+    const Domain<Dim>& domain() const { return domain_; }
+    const Kernel& kernel() const { return kernel_; }
+    const Eos& eos() const { return eos_; }
+    Terms& terms() { return terms_; }
+    const Terms& terms() const { return terms_; }
+    Boundary& boundary() { return boundary_; }
+    Material& material() { return material_; }
+    const Material& material() const { return material_; }
+
+    // The material's own accessors, where it has them (a fluid's wall options; a solid's
+    // stress, body labels and checkpointed state), so that callers keep one object to talk to.
+    template <class M = Material>
+    auto allowWallSuction(bool allow) -> decltype(std::declval<M&>().allowWallSuction(allow))
+    {
+        material_.allowWallSuction(allow);
+    }
+    template <class M = Material>
+    auto evolveInterfaceDensity(bool e) -> decltype(std::declval<M&>().evolveInterfaceDensity(e))
+    {
+        material_.evolveInterfaceDensity(e);
+    }
+    template <class M = Material>
+    auto deviatoricStress() -> decltype(std::declval<M&>().deviatoricStress())
+    {
+        return material_.deviatoricStress();
+    }
+    template <class M = Material>
+    auto deviatoricStress() const -> decltype(std::declval<const M&>().deviatoricStress())
+    {
+        return material_.deviatoricStress();
+    }
+    template <class M = Material>
+    auto evolvesStress(std::size_t i) const -> decltype(std::declval<const M&>().evolvesStress(i))
+    {
+        return material_.evolvesStress(i);
+    }
+    template <class M = Material>
+    auto stress(std::size_t i) const -> decltype(std::declval<const M&>().stress(Real(), i))
+    {
+        return material_.stress(particles_.rho[i], i);
+    }
+    template <class M = Material>
+    auto deviatoricSquared(std::size_t i) const
+        -> decltype(std::declval<const M&>().deviatoricSquared(i))
+    {
+        return material_.deviatoricSquared(i);
+    }
+    template <class M = Material>
+    auto body() const -> decltype(std::declval<const M&>().body())
+    {
+        return material_.body();
+    }
+    template <class M = Material>
+    auto normalisationInverse() const -> decltype(std::declval<const M&>().normalisationInverse())
+    {
+        return material_.normalisationInverse();
+    }
+    template <class M = Material>
+    auto correctsMomentum() const -> decltype(M::correctsMomentum(std::declval<const Terms&>()))
+    {
+        return Material::correctsMomentum(terms_);
+    }
+    template <class M = Material>
+    auto saveState() const -> decltype(std::declval<const M&>().saveState())
+    {
+        return material_.saveState();
+    }
+    template <class M = Material>
+    auto restoreState(const io::CheckpointState& c)
+        -> decltype(std::declval<M&>().restoreState(c, std::size_t()))
+    {
+        material_.restoreState(c, particles_.realCount());
+    }
+
+private:
+    // v~ - v = dt/2 a_b of particle i from its last rates (Adami et al.'s half-step kick).
+    Vec<Dim> transportOffsetOf(std::size_t i) const { return (0.5 * stepDt_) * rates_[i].transport; }
+
+    // v~ - v = dt/2 a_b of every particle as the last evaluation left it (the offset the step
+    // moved the particles with), for ContinuityEquation: 0 for boundary particles, which do not
+    // move; a ghost's is its source's mirrored (the components across the walls it was
+    // reflected in reversed, as the ghost's kinematic velocity), since the mirror image moves
+    // with its source. Copied out of the rates because the loop overwrites those while it reads
+    // neighbours.
+    const Vec<Dim>* updateTransportOffset()
+    {
+        const std::size_t n = particles_.size(), nReal = particles_.realCount();
+        const std::size_t nRated = std::min(rates_.size(), nReal);
+        transportOffset_.assign(n, Vec<Dim>::Zero());
+        for (std::size_t i = 0; i < nRated; ++i)
+            if (movesParticle(i)) transportOffset_[i] = transportOffsetOf(i);
+        for (std::size_t g = nReal; g < n; ++g)
+        {
+            const auto source = static_cast<std::size_t>(-1 - particles_.id[g]);
+            for (int a = 0; a < Dim; ++a)
+                transportOffset_[g][a] = particles_.x[g][a] == particles_.x[source][a]
+                                             ? transportOffset_[source][a]
+                                             : -transportOffset_[source][a];
+        }
+        return transportOffset_.data();
+    }
+
+    ParticleSet<Dim> particles_;
+    Domain<Dim> domain_;
+    Kernel kernel_;
+    Eos eos_;
+    Terms terms_;
+    Boundary boundary_;
+    Material material_;
+    // Cells of half the support (CellList's Reach 2): half the distance tests of support-sized
+    // cells are hits instead of a third (benchmarks/README.md).
+    using Cells = CellList<Dim, 2>;
+    Cells cells_;
+    std::vector<SceneRates> rates_;
+    std::vector<Vec<Dim>> transportOffset_;  // empty unless the transport velocity is on
+    Real stepDt_ = 0;
+    bool slidingWalls_ = false;
+};
+
+} // namespace sph
