@@ -148,7 +148,7 @@ check solidWallModel ringCollision $S "compiled with wallModel none" "sed -i 's/
 check solidViscosityTerm ringCollision $S "compiled without viscosity" "echo 'viscosity Morris;' >> $S"
 check solidStressMisspelt ringCollision $S "unknown keyword 'eps'" "sed -i 's/^artificialStress .*/artificialStress { eps 0.3; n 4; }/' $S"
 check velocityGradientWord ringCollision $S "Valid: \(standard corrected kernelCorrected\)" "echo 'velocityGradient exact;' >> $S"
-check velocityGradientInFluid couette $S "no velocity gradient" "echo 'velocityGradient corrected;' >> $S"
+check velocityGradientInFluid couette $S "compiled without velocityGradient" "echo 'velocityGradient corrected;' >> $S"
 check plateThick oscillatingPlate $P "not a thin plate" "sed -i 's/^thickness .*/thickness 0.06;/' $P"
 check plateShortClamp oscillatingPlate $P "shorter than the kernel support" "sed -i 's/^clampLength .*/clampLength 0.002;/' $P"
 check plateFewLayers oscillatingPlate $P "at least 4 are needed" "sed -i 's/^dx .*/dx 0.01;/' $P"

@@ -25,6 +25,8 @@ class BoundaryParticles
 {
 public:
     static constexpr const char* name = "boundaryParticles";
+    // The system/sphSchemes entries this wall treatment reads (besides wallModel).
+    static std::vector<std::string> keywords() { return {"interfaceDensity"}; }
 
     BoundaryParticles() = default;
     // 'surfaces': the wall surfaces as planes with the fluid on their 'fluidSide'.

@@ -8,6 +8,9 @@
 // Usage (system/sphSchemes):  wallModel fixedParticles;   // or: wallModel none;
 #pragma once
 
+#include <string>
+#include <vector>
+
 #include "sph/particles/ParticleSet.hpp"
 
 namespace sph::boundary
@@ -18,6 +21,8 @@ class FixedParticles
 {
 public:
     static constexpr const char* name = "fixedParticles";
+    // The system/sphSchemes entries this wall treatment reads (besides wallModel).
+    static std::vector<std::string> keywords() { return {}; }
     void update(ParticleSet<Dim>&, Real) const {}
     bool crossed(const Vec<Dim>&) const { return false; }
 };
@@ -27,6 +32,8 @@ class NoWalls
 {
 public:
     static constexpr const char* name = "none";
+    // The system/sphSchemes entries this wall treatment reads (besides wallModel).
+    static std::vector<std::string> keywords() { return {}; }
     void update(ParticleSet<Dim>&, Real) const {}
     bool crossed(const Vec<Dim>&) const { return false; }
 };

@@ -56,6 +56,8 @@ class GhostWalls
 {
 public:
     static constexpr const char* name = "ghostParticles";
+    // The system/sphSchemes entries this wall treatment reads (besides wallModel).
+    static std::vector<std::string> keywords() { return {"ghostVelocity"}; }
 
     // Which velocity a ghost moves with in the continuity equation (see the header comment).
     enum class GhostVelocity

@@ -23,6 +23,16 @@ template <class... Walls>
 struct WallChoice
 {
     static std::vector<std::string> names() { return {Walls::name...}; }
+    // The entries any of the treatments reads (the one chosen checks they fit it).
+    static std::vector<std::string> keywords()
+    {
+        std::vector<std::string> all;
+        const auto append = [&all](const std::vector<std::string>& keys) {
+            all.insert(all.end(), keys.begin(), keys.end());
+        };
+        (append(Walls::keywords()), ...);
+        return all;
+    }
 };
 
 // The Model with its Boundary fixed to one wall treatment.

@@ -34,6 +34,7 @@ public:
     using Eos = typename Model::Eos;
     using Terms = typename Model::Terms;
     using FieldView = terms::SolidFieldView<Dim>;
+    static constexpr int cellReach = 2;
     static constexpr const char* name = "elasticSolid";
     static constexpr bool hasArtificialStress =
         Terms::template has<terms::SolidArtificialStress>();

@@ -32,6 +32,7 @@ public:
     static constexpr int Dim = Model::dim;
     using Eos = typename Model::Eos;
     using FieldView = terms::FieldView<Dim>;
+    static constexpr int cellReach = 2;
     static constexpr const char* name = "weaklyCompressibleFluid";
 
     explicit WeaklyCompressibleFluid(const Eos& eos) : eos_(eos) {}

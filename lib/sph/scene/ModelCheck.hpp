@@ -1,63 +1,63 @@
-// checkModelSchemes: system/sphSchemes against a compiled Model. Each scheme word the case
-// gives (kernel, wallModel, timeIntegration, viscosity) must be the one the program was built
-// with, and an optional term the Model does not list must not be switched on.
+// checkModelSchemes: system/sphSchemes against a compiled Model. Each entry must be one the
+// Model's scene, walls or terms read (a fold over the term list: a new term brings its own
+// keywords), and each scheme word the case gives (kernel, wallModel, timeIntegration, viscosity)
+// must be the one the program was built with.
 #pragma once
 
 #include "sph/boundary/WallChoice.hpp"
 #include "sph/integrators/IntegratorNames.hpp"
 #include "sph/scene/SchemeCheck.hpp"
-#include "sph/terms/ArtificialStress.hpp"
-#include "sph/terms/ArtificialViscosity.hpp"
-#include "sph/terms/DensityDiffusion.hpp"
 #include "sph/terms/MorrisViscosity.hpp"
-#include "sph/terms/SolidArtificialStress.hpp"
-#include "sph/terms/TransportVelocity.hpp"
-#include "sph/terms/VelocityGradient.hpp"
-#include "sph/terms/XsphCorrection.hpp"
+
+#include <algorithm>
+#include <string>
+#include <vector>
 
 namespace sph
 {
 
-// Every keyword any sphSuite application understands in system/sphSchemes; a key outside
-// this list is a misspelling (reported with a suggestion).
-inline const std::vector<std::string>& sphSchemesKeywords()
+// The entries of system/sphSchemes a program built from Model reads: the scene's own (kernel,
+// wall treatment, time integration, re-sorting, the blow-up guard's density band), its walls'
+// and each listed term's (their keywords()). Nothing else is accepted.
+template <class Model>
+std::vector<std::string> modelSchemesKeywords()
 {
-    static const std::vector<std::string> keys{
-        "kernel",          "smoothingLengthRatio", "viscosity",        "wallModel",
-        "timeIntegration", "artificialViscosity",  "artificialStress", "xsph",
-        "reorderInterval", "densityBand",         "densityDiffusion",
-        "ghostVelocity",   "noSlip",               "interfaceDensity",
-        "velocityGradient", "transportVelocity"};
+    std::vector<std::string> keys{"kernel",          "smoothingLengthRatio", "wallModel",
+                                  "timeIntegration", "reorderInterval",      "densityBand"};
+    for (const auto& k : Model::Boundary::keywords()) keys.push_back(k);
+    for (const auto& k : Model::Terms::keywords())
+        if (std::find(keys.begin(), keys.end(), k) == keys.end()) keys.push_back(k);
     return keys;
 }
 
 template <class Model>
 void checkModelSchemes(const io::Dictionary& schemes, const std::string& program)
 {
-    schemes.allowKeys(sphSchemesKeywords());
+    const auto keys = modelSchemesKeywords<Model>();
+    for (const auto& key : schemes.keys())
+    {
+        if (std::find(keys.begin(), keys.end(), key) != keys.end()) continue;
+        // A near miss of a valid keyword is a misspelling; anything else belongs to a term (or
+        // walls) this program was not built with.
+        std::string closest;
+        int best = 3;
+        for (const auto& k : keys)
+            if (const int d = io::editDistance(key, k); d < best) best = d, closest = k;
+        if (!closest.empty())
+            schemes.fatal(key, "unknown keyword '" + key + "' in system/sphSchemes; did you mean '" +
+                                   closest + "'?");
+        std::string valid;
+        for (const auto& k : keys) valid += (valid.empty() ? "" : " ") + k;
+        schemes.fatal(key, program + " was compiled without " + key + " (no term of its model (" +
+                               Model::Terms::names() + ") nor its walls read it); remove the entry "
+                               "or use an application whose model has it. Valid: (" + valid + ")");
+    }
     checkSchemeWord(schemes, program, "kernel", {Model::Kernel::name});
     checkSchemeWord(schemes, program, "wallModel",
                     boundary::wallModelNames<typename Model::Boundary>());
     checkSchemeWord(schemes, program, "timeIntegration", integratorNames<typename Model::Integrator>());
     if constexpr (Model::Terms::template has<terms::MorrisViscosity>())
         checkSchemeWord(schemes, program, "viscosity", {terms::MorrisViscosity::name});
-    else
-        checkTermAbsent(schemes, program, "viscosity");
-    if constexpr (!Model::Terms::template has<terms::DensityDiffusion>())
-        checkTermAbsent(schemes, program, "densityDiffusion");
-    if constexpr (!Model::Terms::template has<terms::ArtificialViscosity>())
-        checkTermAbsent(schemes, program, "artificialViscosity");
-    if constexpr (!Model::Terms::template has<terms::ArtificialStress>() &&
-                  !Model::Terms::template has<terms::SolidArtificialStress>())
-        checkTermAbsent(schemes, program, "artificialStress");
-    if constexpr (!Model::Terms::template has<terms::XsphCorrection>())
-        checkTermAbsent(schemes, program, "xsph");
-    if constexpr (!Model::Terms::template has<terms::TransportVelocity>())
-        checkTermAbsent(schemes, program, "transportVelocity");
-    if constexpr (!Model::Terms::template has<terms::VelocityGradient>())
-        if (schemes.found("velocityGradient"))
-            schemes.fatal("velocityGradient", program + " has no velocity gradient (it is not an "
-                                                        "elastic-solid application); remove the entry");
 }
 
 } // namespace sph

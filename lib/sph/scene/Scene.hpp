@@ -309,9 +309,9 @@ private:
     Terms terms_;
     Boundary boundary_;
     Material material_;
-    // Cells of half the support (CellList's Reach 2): half the distance tests of support-sized
-    // cells are hits instead of a third (benchmarks/README.md).
-    using Cells = CellList<Dim, 2>;
+    // Cells of support / cellReach (the material's choice; 2: half the distance tests of
+    // support-sized cells are hits instead of a third, benchmarks/README.md).
+    using Cells = CellList<Dim, Material::cellReach>;
     Cells cells_;
     std::vector<SceneRates> rates_;
     std::vector<Vec<Dim>> transportOffset_;  // empty unless the transport velocity is on

@@ -30,20 +30,4 @@ inline void checkSchemeWord(const io::Dictionary& schemes, const std::string& pr
                            valid + ")");
 }
 
-// An optional term the program was compiled without must not be asked for.
-inline void checkTermAbsent(const io::Dictionary& schemes, const std::string& program,
-                            const std::string& key)
-{
-    if (!schemes.found(key)) return;
-    bool on = true;
-    if (!schemes.isDict(key))
-    {
-        const std::string w = schemes.get<std::string>(key);
-        on = !(w == "off" || w == "no" || w == "none" || w == "false" || w == "0");
-    }
-    if (on)
-        schemes.fatal(key, program + " was compiled without " + key +
-                               "; remove the entry or use an application whose model has it");
-}
-
 } // namespace sph
