@@ -1,0 +1,378 @@
+// Checkpointer: everything that lets a run stop and go on again, for TimeLoop.
+//   - Cadence: a checkpoint every checkpointInterval of simulated time (checkpointControl
+//     runTime: at the first step on or after each k * interval), of steps (timeStep) or of wall
+//     time since the last one (clockTime); one more at the end of the run.
+//   - Writing: checkpoints/checkpoint_<step>.h5 (io::CheckpointSeries: atomic, the newest two
+//     kept), holding the particles in their current order, the loop's position (time, step,
+//     deltaT, the write and checkpoint schedules), the .vtp list, the scene's own state
+//     (TimeLoop::saveState) and the integrator's.
+//   - Restoring: resumeFrom(checkpoint) puts all of it back, so the continued run is bit-identical
+//     to one that never stopped (re-sorting by cell resumes at the same steps); a fresh start
+//     removes an earlier run's checkpoints instead.
+//   - Stopping: SIGINT/SIGTERM during the loop are caught; the loop then ends with a checkpoint
+//     and an error saying how to continue.
+//   - Blow-up: the state before each step is kept; on a blow-up it and the failed state go to
+//     VTK/blowUp.pvd, the good one also to checkpoints/blowUp_lastGood.h5, to look at and to
+//     continue from.
+// Kept apart from the time loop so the loop shows only the algorithm of a step.
+#pragma once
+
+#include "sph/core/FatalError.hpp"
+#include "sph/core/MemoryUse.hpp"
+#include "sph/integrators/IntegratorNames.hpp"
+#include "sph/io/Checkpoint.hpp"
+#include "sph/io/RunControl.hpp"
+#include "sph/io/VtpWriter.hpp"
+#include "sph/scene/ParticleCheckpoint.hpp"
+#include "sph/scene/RunLog.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <csignal>
+#include <filesystem>
+#include <functional>
+#include <optional>
+#include <ostream>
+#include <string>
+
+namespace sph
+{
+
+namespace detail
+{
+// The signal (SIGINT, SIGTERM) that asked the running loop to stop, 0 if none.
+inline volatile std::sig_atomic_t stopSignal = 0;
+extern "C" inline void recordStopSignal(int sig) { stopSignal = sig; }
+} // namespace detail
+
+// Where a run is, besides its particles and states: what the time loop advances and a
+// checkpoint records.
+struct RunPosition
+{
+    Real time = 0;
+    long step = 0;
+    Real deltaT = 0;      // the last step's
+    long writeIndex = 1;  // the next .vtp write time is writeIndex * writeInterval
+};
+
+template <class Scene, class Integrator>
+class Checkpointer
+{
+public:
+    static constexpr int Dim = Scene::Dim;
+    using Clock = std::chrono::steady_clock;
+
+    // 'saveState' and 'restoreState' are the scene's hooks (TimeLoop's members of those names),
+    // read when a checkpoint is written or restored, so they may be set after construction.
+    Checkpointer(Scene& scene, Integrator& integrator, const io::RunControl& control,
+                 io::VtpWriter& writer, std::filesystem::path caseDir, std::ostream& log,
+                 const std::function<io::StateMap()>& saveState,
+                 const std::function<void(const io::CheckpointState&)>& restoreState)
+        : scene_(scene), integrator_(integrator), control_(control), writer_(writer),
+          caseDir_(std::move(caseDir)), log_(log), saveState_(saveState),
+          restoreState_(restoreState)
+    {
+    }
+
+    // The files an interrupted run may have left half-written (.vtp, .pvd, CSV, checkpoints)
+    // go, before anything reads or continues them.
+    void removeTemporariesOfInterruptedRun()
+    {
+        int stale = 0;
+        for (const char* sub : {"", "VTK", "checkpoints", "postProcessing"})
+            stale += io::VtpWriter::removeStaleTemporaries(caseDir_ / sub);
+        if (stale > 0)
+            log_ << "Removed " << stale << " temporary file(s) left by an interrupted run\n";
+    }
+
+    // Continue from this checkpoint (restore() puts it back).
+    void resumeFrom(io::CheckpointData checkpoint) { resume_ = std::move(checkpoint); }
+    bool resuming() const { return resume_.has_value(); }
+
+    // A fresh start: checkpoints of an earlier run in this case would be mistaken for this one's.
+    void startAfresh()
+    {
+        const io::CheckpointSeries series(caseDir_);
+        std::error_code ec;
+        int removed = 0;
+        for (const auto& f : series.list()) removed += std::filesystem::remove(f, ec) ? 1 : 0;
+        if (std::filesystem::remove(series.folder() / "blowUp_lastGood.h5", ec)) ++removed;
+        if (removed > 0)
+            log_ << "Removed " << removed << " checkpoint(s) of an earlier run from "
+                 << series.folder().string() << "\n";
+        checkpointIndex_ = 1;
+    }
+
+    // The state of the checkpoint given to resumeFrom(): particles, scene and integrator state
+    // and the .vtp list back in place, the loop's position into 'at'.
+    void restore(RunPosition& at)
+    {
+        const io::CheckpointData& d = *resume_;
+        scene_.particles() = restoreParticles<Dim>(d, scene_.particles());
+        at.time = d.time;
+        at.step = d.step;
+        at.deltaT = d.deltaT;
+        checkpointIndex_ = d.checkpointIndex;
+        at.writeIndex = d.writeIndex;
+        if (d.writeInterval != control_.writeInterval &&
+            control_.writeControl == io::RunControl::WriteControl::AdjustableRunTime)
+        {
+            // The write schedule changed: the next multiple of the new interval.
+            at.writeIndex =
+                static_cast<long>(std::floor(at.time / control_.writeInterval + 1e-9)) + 1;
+            log_ << "writeInterval changed since the checkpoint: next write at "
+                 << at.writeIndex * control_.writeInterval << "\n";
+        }
+        std::vector<std::pair<double, std::string>> written;
+        for (std::size_t k = 0; k < d.writtenFiles.size(); ++k)
+            written.emplace_back(d.writtenTimes[k], d.writtenFiles[k]);
+        writer_.resume(std::move(written));
+        if constexpr (hasIntegratorState) integrator_.restoreState(scene_, {d.state, d.source});
+        // The integrator's entries ('<scheme>.<field>') are its own; the rest is the scene's.
+        io::StateMap sceneState;
+        for (const auto& entry : d.state)
+            if (!isIntegratorEntry(entry.first)) sceneState.insert(entry);
+        if (restoreState_)
+        {
+            io::CheckpointState state{sceneState, d.source};
+            restoreState_(state);
+        }
+        else if (!sceneState.empty())
+            throw FatalError(d.source, 0, "", "the checkpoint holds controller state ('" +
+                                                  sceneState.begin()->first +
+                                                  "', ...) that this application does not use");
+        lastCheckpointStep_ = at.step;
+        log_ << "Restarting from " << d.source << ": time " << RunLog::exact(at.time)
+             << ", step " << at.step << ", " << d.particleCount << " particles\n";
+        resume_.reset();
+    }
+
+    // The time loop starts: clockTime cadence counts from here.
+    void startClock(Clock::time_point now = Clock::now()) { lastCheckpointClock_ = now; }
+
+    // Whether a periodic checkpoint is due after the step that reached 'at' ('now': the wall
+    // clock, for clockTime). With runTime control the next checkpoint time moves on past 'at'.
+    bool due(const RunPosition& at, Clock::time_point now = Clock::now())
+    {
+        if (control_.checkpointInterval <= 0) return false;
+        switch (control_.checkpointControl)
+        {
+        case io::RunControl::CheckpointControl::TimeStep:
+            return at.step % static_cast<long>(control_.checkpointInterval) == 0;
+        case io::RunControl::CheckpointControl::ClockTime:
+            return std::chrono::duration<double>(now - lastCheckpointClock_).count() >=
+                   control_.checkpointInterval;
+        default:
+        {
+            const Real eps = 1e-12 * control_.endTime;
+            if (at.time < checkpointIndex_ * control_.checkpointInterval - eps) return false;
+            // The next checkpoint time after this one (several may have passed in one step).
+            while (checkpointIndex_ * control_.checkpointInterval <= at.time + eps)
+                ++checkpointIndex_;
+            return true;
+        }
+        }
+    }
+
+    // Write the checkpoint of 'at' (checkpoint_<step>.h5, the newest two kept); returns its path.
+    std::filesystem::path write(const RunPosition& at)
+    {
+        const auto file = io::CheckpointSeries(caseDir_).write(data(at));
+        lastCheckpointStep_ = at.step;
+        lastCheckpointClock_ = Clock::now();
+        log_ << "Checkpoint " << file.string() << " (time " << RunLog::exact(at.time)
+             << ", step " << at.step << ")\n";
+        return file;
+    }
+
+    // The run ends: a last checkpoint unless periodic ones are off or this step has one.
+    void atEnd(const RunPosition& at)
+    {
+        if (control_.checkpointInterval > 0 && lastCheckpointStep_ != at.step) write(at);
+    }
+
+    // The checkpoint of the current state.
+    io::CheckpointData data(const RunPosition& at) const
+    {
+        io::CheckpointData d;
+        d.application = control_.application;
+        d.time = at.time;
+        d.step = at.step;
+        d.deltaT = at.deltaT;
+        d.writeIndex = at.writeIndex;
+        d.writeInterval = control_.writeInterval;
+        d.checkpointIndex = checkpointIndex_;
+        saveParticles(scene_.particles(), d);
+        if (saveState_) d.state = saveState_();
+        if constexpr (hasIntegratorState)
+            for (auto& entry : integrator_.saveState(scene_)) d.state.insert(std::move(entry));
+        for (const auto& [t, f] : writer_.written())
+        {
+            d.writtenTimes.push_back(t);
+            d.writtenFiles.push_back(f);
+        }
+        return d;
+    }
+
+    // While one of these lives (the time loop), SIGINT and SIGTERM are recorded instead of
+    // killing the program; the previous handlers come back with its end.
+    class StopSignals
+    {
+    public:
+        StopSignals()
+        {
+            detail::stopSignal = 0;
+            oldInt_ = std::signal(SIGINT, detail::recordStopSignal);
+            oldTerm_ = std::signal(SIGTERM, detail::recordStopSignal);
+        }
+        ~StopSignals()
+        {
+            std::signal(SIGINT, oldInt_);
+            std::signal(SIGTERM, oldTerm_);
+        }
+        StopSignals(const StopSignals&) = delete;
+        StopSignals& operator=(const StopSignals&) = delete;
+
+    private:
+        void (*oldInt_)(int) = nullptr;
+        void (*oldTerm_)(int) = nullptr;
+    };
+
+    StopSignals catchStopSignals() const { return {}; }
+    bool stopSignalled() const { return detail::stopSignal != 0; }
+
+    // A stop signal arrived: the checkpoint of 'at', then a FatalError saying how to continue.
+    [[noreturn]] void stopForSignal(const RunPosition& at)
+    {
+        const int sig = detail::stopSignal;
+        const auto file = write(at);
+        throw FatalError("stopped by signal " + std::string(sig == SIGINT ? "SIGINT" : "SIGTERM") +
+                         " after step " + std::to_string(at.step) + ", time " +
+                         RunLog::exact(at.time) + ".\n    The state is in the checkpoint " +
+                         file.string() + "; continue the run with -restart.");
+    }
+
+    // The state at 'at', before the step about to be taken, for a blow-up.
+    void keepLastGood(const RunPosition& at)
+    {
+        lastGood_.particles.copyRealFrom(scene_.particles());
+        lastGood_.at = at;
+        lastGood_.checkpointIndex = checkpointIndex_;
+        lastGood_.written = writer_.written().size();
+        if (saveState_) lastGood_.state = saveState_();
+    }
+
+    // The bytes the last good copy holds, for the memory line.
+    MemoryGroup lastGoodMemory() const
+    {
+        MemoryGroup group = lastGood_.particles.memoryUse("lastGood");
+        for (const auto& [key, values] : lastGood_.state) group.add(key, values);
+        return group;
+    }
+
+    // On a blow-up at 'at': the last good state and, if 'failedStepTaken' (the failed state is
+    // after the step, not before it), the scene's state go to VTK/blowUp.pvd, the last good
+    // state also to checkpoints/blowUp_lastGood.h5. Returns what to tell the user about them
+    // (where to look, how to continue), or why they could not be written.
+    std::string dumpBlowUp(const RunPosition& at, bool failedStepTaken) const
+    {
+        std::string look;
+        const std::string app = control_.application;
+        const Real goodTime = lastGood_.at.time;
+        try
+        {
+            io::VtpWriter dump(caseDir_, "blowUp");
+            dump.write(lastGood_.particles, goodTime);
+            if (failedStepTaken) dump.write(scene_.particles(), at.time);
+            look += "\n    To look: open " + (caseDir_ / "blowUp.pvd").string() + " in ParaView: " +
+                    (failedStepTaken ? "time " + RunLog::exact(goodTime) +
+                                           " is the last good state, time " +
+                                           RunLog::exact(at.time) + " the failed one"
+                                     : "the state at time " + RunLog::exact(goodTime)) +
+                    " (VTK/blowUp_00000*.vtp; colour by rho, p or U; the particle id is the 'id' "
+                    "array); the run's own output up to then is in " +
+                    (caseDir_ / (caseDirName() + ".pvd")).string() + ".";
+        }
+        catch (const std::exception& e)
+        {
+            look += "\n    (the blow-up state could not be written: " + std::string(e.what()) + ")";
+        }
+        try
+        {
+            io::CheckpointData d;
+            d.application = app;
+            d.time = goodTime;
+            d.step = lastGood_.at.step;
+            d.deltaT = lastGood_.at.deltaT;
+            d.writeIndex = lastGood_.at.writeIndex;
+            d.writeInterval = control_.writeInterval;
+            d.checkpointIndex = lastGood_.checkpointIndex;
+            saveParticles(lastGood_.particles, d);
+            d.state = lastGood_.state;
+            const auto& w = writer_.written();
+            for (std::size_t k = 0; k < lastGood_.written && k < w.size(); ++k)
+            {
+                d.writtenTimes.push_back(w[k].first);
+                d.writtenFiles.push_back(w[k].second);
+            }
+            std::error_code ec;
+            std::filesystem::create_directories(caseDir_ / "checkpoints", ec);
+            const auto file = caseDir_ / "checkpoints" / "blowUp_lastGood.h5";
+            d.write(file);
+            look += "\n    The last good state (step " + std::to_string(lastGood_.at.step) +
+                    ") is the checkpoint " + file.string() + ": after fixing the case, continue " +
+                    "from it with '" + app + " -case " + caseDir_.string() +
+                    " -restartFrom checkpoints/blowUp_lastGood.h5', or from the last regular " +
+                    "checkpoint with -restart.";
+        }
+        catch (const std::exception& e)
+        {
+            look += "\n    (the last good checkpoint could not be written: " +
+                    std::string(e.what()) + ")";
+        }
+        return look;
+    }
+
+private:
+    // An integrator that carries state between steps (the leapfrog's rates) checkpoints it.
+    static constexpr bool hasIntegratorState =
+        integrators::HasIntegratorState<Integrator, Scene>::value;
+
+    static bool isIntegratorEntry(const std::string& key)
+    {
+        for (const std::string& scheme : integratorNames<Integrator>())
+            if (key.compare(0, scheme.size() + 1, scheme + ".") == 0) return true;
+        return false;
+    }
+
+    std::string caseDirName() const
+    {
+        auto p = std::filesystem::absolute(caseDir_).lexically_normal();
+        if (p.filename().empty()) p = p.parent_path();
+        return p.filename().string();
+    }
+
+    Scene& scene_;
+    Integrator& integrator_;
+    io::RunControl control_;
+    io::VtpWriter& writer_;
+    std::filesystem::path caseDir_;
+    std::ostream& log_;
+    const std::function<io::StateMap()>& saveState_;
+    const std::function<void(const io::CheckpointState&)>& restoreState_;
+
+    long checkpointIndex_ = 1;  // the next runTime checkpoint is at checkpointIndex * interval
+    long lastCheckpointStep_ = -1;
+    Clock::time_point lastCheckpointClock_;
+    std::optional<io::CheckpointData> resume_;
+    struct LastGood
+    {
+        ParticleSet<Dim> particles;
+        io::StateMap state;
+        RunPosition at;
+        long checkpointIndex = 1;
+        std::size_t written = 0;  // how many .vtp had been written
+    } lastGood_;
+};
+
+} // namespace sph
