@@ -67,7 +67,8 @@ public:
         const double eta = done > 0 ? wall * (1.0 - done) / done : 0.0;
         char line[320];
         std::snprintf(line, sizeof line,
-                      "Time = %.8g  step %ld  deltaT = %.4g%s  %zu particles  %.1f%% done  ETA %.0f s\n"
+                      "Time = %.8g  step %ld  deltaT = %.4g%s  %zu particles  %.1f%% done  "
+                      "ETA %.0f s\n"
                       "ExecutionTime = %.2f s  ClockTime = %.0f s\n\n",
                       time, step, deltaT, limit.empty() ? "" : (" (" + limit + ")").c_str(),
                       particles, 100.0 * done, eta, cpu, wall);

@@ -81,7 +81,10 @@ public:
     Real lastDeltaT() const { return at_.deltaT; }
 
     // Continue from this checkpoint when run() starts (instead of writing the initial state).
-    void resumeFrom(io::CheckpointData checkpoint) { checkpointer_.resumeFrom(std::move(checkpoint)); }
+    void resumeFrom(io::CheckpointData checkpoint)
+    {
+        checkpointer_.resumeFrom(std::move(checkpoint));
+    }
 
     // The checkpoint of the current state.
     io::CheckpointData checkpointData() const { return checkpointer_.data(at_); }
@@ -205,8 +208,9 @@ private:
             "its speed |U| = " + RunLog::exact(maxSpeed_) + " (c0 = " + RunLog::exact(limits_.c0) +
             ") sets the " + limits_.deciding(maxSpeed_) + " limit: deltaT = " +
             RunLog::exact(dt) + " collapsed below the floor " + RunLog::exact(floor) +
-            (control_.minDeltaT >= 0 ? " (minDeltaT)"
-                                     : " (half the stable deltaT at rest; set minDeltaT to change it)");
+            (control_.minDeltaT >= 0
+                 ? " (minDeltaT)"
+                 : " (half the stable deltaT at rest; set minDeltaT to change it)");
         fail("the time step collapsed. The fastest " +
                  BlowUpGuard<Dim>::diagnose(scene_.particles(), fastest_, what),
              false);
@@ -222,9 +226,9 @@ private:
                       "simulation blew up at step %ld, time %.9g (deltaT %.6g):\n    ",
                       stepTaken ? at_.step : at_.step + 1, at_.time, at_.deltaT);
         throw FatalError(head + diagnosis + look +
-                         "\n    Output written before this step is intact. Usual causes: a sound speed "
-                         "too low for the flow speed, a time step above the stability limit "
-                         "(safetyFactor, deltaT), or missing stabilisation.");
+                         "\n    Output written before this step is intact. Usual causes: a sound "
+                         "speed too low for the flow speed, a time step above the stability "
+                         "limit (safetyFactor, deltaT), or missing stabilisation.");
     }
 
     void write()

@@ -67,7 +67,8 @@ struct Fixture
     std::vector<std::string> files() const
     {
         std::vector<std::string> names;
-        for (const auto& f : io::CheckpointSeries(dir).list()) names.push_back(f.filename().string());
+        for (const auto& f : io::CheckpointSeries(dir).list())
+            names.push_back(f.filename().string());
         return names;
     }
 
@@ -129,7 +130,8 @@ BOOST_AUTO_TEST_CASE(noIntervalNoPeriodicCheckpoint)
         Fixture f(control(how, 0), "none");
         f.checkpointer.startAfresh();
         f.checkpointer.startClock(std::chrono::steady_clock::now() - std::chrono::hours(1));
-        for (long step = 1; step <= 5; ++step) BOOST_TEST(!f.checkpointer.due(f.at(step, 0.2 * step)));
+        for (long step = 1; step <= 5; ++step)
+            BOOST_TEST(!f.checkpointer.due(f.at(step, 0.2 * step)));
         f.checkpointer.atEnd(f.at(5, 1.0));
         BOOST_TEST(f.files().empty());
     }
