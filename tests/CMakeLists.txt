@@ -155,3 +155,23 @@ add_test(NAME validation_ringCollision COMMAND ${PROJECT_SOURCE_DIR}/validation/
 add_test(NAME validation_oscillatingPlate COMMAND ${PROJECT_SOURCE_DIR}/validation/oscillatingPlate/Allrun 5)
 set_tests_properties(validation_ringCollision validation_oscillatingPlate PROPERTIES
                      LABELS validation ENVIRONMENT "SPH_BIN=${CMAKE_BINARY_DIR}/bin;OMP_NUM_THREADS=1" TIMEOUT 600)
+
+# The term contract at compile time (tests/contract/termContract.cpp): the well-formed terms
+# compile (built with everything); each broken case must fail with a message naming its hook.
+add_library(contract_wellFormed OBJECT contract/termContract.cpp)
+target_link_libraries(contract_wellFormed PRIVATE sph)
+foreach(entry "misspeltPair:declares hook::pair but has no pair"
+              "undeclaredPair:has a pair[(][.][.][.][)] hook but does not declare hook::pair"
+              "misspeltParticle:declares hook::finish but has no finish"
+              "undeclaredParticle:has a particle[(][.][.][.][)] hook but does not declare hook::particle")
+    string(FIND "${entry}" ":" colon)
+    string(SUBSTRING "${entry}" 0 ${colon} case)
+    math(EXPR start "${colon} + 1")
+    string(SUBSTRING "${entry}" ${start} -1 message)
+    add_library(contract_${case} OBJECT EXCLUDE_FROM_ALL contract/termContract.cpp)
+    target_link_libraries(contract_${case} PRIVATE sph)
+    target_compile_definitions(contract_${case} PRIVATE CONTRACT_CASE_${case})
+    add_test(NAME contract_${case}
+             COMMAND ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target contract_${case})
+    set_tests_properties(contract_${case} PROPERTIES LABELS unit PASS_REGULAR_EXPRESSION "${message}")
+endforeach()

@@ -14,6 +14,7 @@
 
 #include "sph/io/CsvWriter.hpp"
 #include "sph/neighbour/CellList.hpp"
+#include "sph/neighbour/PairLoop.hpp"
 #include "sph/neighbour/Domain.hpp"
 #include "sph/particles/ParticleSet.hpp"
 
@@ -70,24 +71,22 @@ public:
         cells.build(ps.x, n, free, range);
         const Real link2 = linkDistance * linkDistance, range2 = range * range;
         Real gap2 = contactRange * contactRange;
-        for (std::size_t c = 0; c < cells.cellCount(); ++c)
-            for (std::size_t k = cells.cellStart(c); k < cells.cellStart(c + 1); ++k)
-            {
-                const std::size_t i = cells.sortedIndex()[k];
-                cells.forEachCandidate(c, [&](std::size_t j) {
-                    if (j <= i) return;
-                    const Real r2 = (ps.x[i] - ps.x[j]).squaredNorm();
-                    if (r2 >= range2) return;
-                    if (body[i] != body[j])
-                    {
-                        gap2 = std::min(gap2, r2);
-                        return;
-                    }
-                    if (r2 >= link2) return;
-                    const std::size_t a = find(i), b = find(j);
-                    if (a != b) parent[std::max(a, b)] = std::min(a, b);
-                });
-            }
+        // Each pair once (j > i), on one thread: the union-find is not independent per particle.
+        forEachNeighbourhoodSerial(cells, n, [&](std::size_t i, const auto& near) {
+            near.forEachCandidate([&](std::size_t j) {
+                if (j <= i) return;
+                const Real r2 = (ps.x[i] - ps.x[j]).squaredNorm();
+                if (r2 >= range2) return;
+                if (body[i] != body[j])
+                {
+                    gap2 = std::min(gap2, r2);
+                    return;
+                }
+                if (r2 >= link2) return;
+                const std::size_t a = find(i), b = find(j);
+                if (a != b) parent[std::max(a, b)] = std::min(a, b);
+            });
+        });
         minGap = std::sqrt(gap2);
 
         std::vector<std::size_t> size(n, 0);

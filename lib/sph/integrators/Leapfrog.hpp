@@ -26,7 +26,7 @@
 #include "sph/core/MemoryUse.hpp"
 #include "sph/core/Types.hpp"
 #include "sph/integrators/RateFields.hpp"
-#include "sph/integrators/StepAnnouncement.hpp"
+#include "sph/integrators/SceneContract.hpp"
 #include "sph/io/Checkpoint.hpp"
 
 #include <cstddef>
@@ -46,7 +46,8 @@ public:
     template <class Scene>
     void step(Scene& scene, Real time, Real dt)
     {
-        announceStep(scene, dt);
+        static_assert(checkIntegrable<Scene>());
+        scene.beginStep(dt);
         auto& ps = scene.particles();
         const std::size_t n = ps.realCount();
         if (!primed_ || scene.rates().size() != n) scene.computeRates(time);
@@ -74,7 +75,7 @@ public:
                 scene.wrap(ps.x[i]);
                 ps.v[i] = vHalf_[i] + half * F[i].dvdt;
             }
-            else if (slidesRigidly(scene, i))
+            else if (scene.slidesParticle(i))
             {
                 ps.x[i] += dt * ps.v[i];
                 scene.wrap(ps.x[i]);

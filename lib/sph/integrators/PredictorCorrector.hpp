@@ -4,13 +4,11 @@
 //   corrector   phi^{n+1/2} = phi^n + dt/2 F(phi*)
 //   update      phi^{n+1} = 2 phi^{n+1/2} - phi^n  (= phi^n + dt F(phi*))
 // for phi = (x, v, rho) of every integrated particle, and the deviatoric stress S of a scene that
-// has one (an elastic solid: the scene provides deviatoricStress() and rates()[i].dSdt, and
+// has one (hasStress: an elastic solid, with deviatoricStress(), rates()[i].dSdt and
 // evolvesStress(i)). The scene refreshes ghosts, pressure and neighbours before each of the two
 // force evaluations.
 //
-// The Scene must provide: particles() (a ParticleSet), rates() (per-particle dvdt, drhodt),
-// positionRate(i) (dx/dt, v or the XSPH-corrected velocity), computeRates(time),
-// isIntegrated(i), wrap(x).
+// The Scene keeps the integrators' contract (StepAnnouncement.hpp, checked at compile time).
 //
 // Usage (system/sphSchemes):  timeIntegration predictorCorrector;
 #pragma once
@@ -18,7 +16,7 @@
 #include "sph/core/MemoryUse.hpp"
 #include "sph/core/Types.hpp"
 #include "sph/integrators/RateFields.hpp"
-#include "sph/integrators/StepAnnouncement.hpp"
+#include "sph/integrators/SceneContract.hpp"
 #include "sph/io/Checkpoint.hpp"
 
 #include <type_traits>
@@ -27,15 +25,6 @@
 
 namespace sph::integrators
 {
-
-namespace detail
-{
-template <class Scene, class = void>
-struct HasStress : std::false_type {};
-template <class Scene>
-struct HasStress<Scene, std::void_t<decltype(std::declval<Scene&>().deviatoricStress())>>
-    : std::true_type {};
-} // namespace detail
 
 template <int Dim>
 class PredictorCorrector
@@ -47,13 +36,14 @@ public:
     template <class Scene>
     void step(Scene& scene, Real time, Real dt)
     {
-        announceStep(scene, dt);
+        static_assert(checkIntegrable<Scene>());
+        scene.beginStep(dt);
         auto& ps = scene.particles();
         const std::size_t n = ps.realCount();
         x0_.assign(ps.x.begin(), ps.x.begin() + n);
         v0_.assign(ps.v.begin(), ps.v.begin() + n);
         rho0_.assign(ps.rho.begin(), ps.rho.begin() + n);
-        if constexpr (detail::HasStress<Scene>::value)
+        if constexpr (Scene::hasStress)
         {
             const auto& S = scene.deviatoricStress();
             S0_.assign(S.begin(), S.begin() + n);
@@ -126,13 +116,13 @@ private:
                 scene.wrap(ps.x[i]);
                 ps.v[i] = v0_[i] + tau * rates[i].dvdt;
             }
-            else if (slidesRigidly(scene, i))
+            else if (scene.slidesParticle(i))
             {
                 ps.x[i] = x0_[i] + tau * ps.v[i];
                 scene.wrap(ps.x[i]);
             }
             if (scene.evolvesDensity(i)) ps.rho[i] = rho0_[i] + tau * rates[i].drhodt;
-            if constexpr (detail::HasStress<Scene>::value)
+            if constexpr (Scene::hasStress)
                 if (scene.evolvesStress(i))
                     scene.deviatoricStress()[i] = S0_[i] + tau * rates[i].dSdt;
         }

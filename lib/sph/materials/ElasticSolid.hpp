@@ -35,6 +35,7 @@ public:
     using Terms = typename Model::Terms;
     using FieldView = terms::SolidFieldView<Dim>;
     static constexpr int cellReach = 2;
+    static constexpr bool hasStress = true;  // S, integrated with x, v, rho
     static constexpr const char* name = "elasticSolid";
     static constexpr bool hasArtificialStress =
         Terms::template has<terms::SolidArtificialStress>();

@@ -33,6 +33,7 @@ public:
     using Eos = typename Model::Eos;
     using FieldView = terms::FieldView<Dim>;
     static constexpr int cellReach = 2;
+    static constexpr bool hasStress = false;
     static constexpr const char* name = "weaklyCompressibleFluid";
 
     explicit WeaklyCompressibleFluid(const Eos& eos) : eos_(eos) {}

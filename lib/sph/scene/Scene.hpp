@@ -68,6 +68,8 @@ public:
     // transport velocity's offset, where a listed term declares them.
     static constexpr bool hasXsph = std::is_base_of_v<terms::XsphRate<Dim>, SceneRates>;
     static constexpr bool hasTransport = std::is_base_of_v<terms::TransportRate<Dim>, SceneRates>;
+    // An elastic solid's deviatoric stress, integrated with x, v and rho.
+    static constexpr bool hasStress = Material::hasStress;
     static_assert(Terms::template checkContract<FieldView, Dim, SceneRates>(),
                   "the Model's terms do not keep the term contract (terms/TermList.hpp)");
 
@@ -276,7 +278,11 @@ public:
 
 private:
     // v~ - v = dt/2 a_b of particle i from its last rates (Adami et al.'s half-step kick).
-    Vec<Dim> transportOffsetOf(std::size_t i) const { return (0.5 * stepDt_) * rates_[i].transport; }
+    Vec<Dim> transportOffsetOf(std::size_t i) const
+    {
+        if constexpr (hasTransport) return (0.5 * stepDt_) * rates_[i].transport;
+        else return Vec<Dim>::Zero();
+    }
 
     // v~ - v = dt/2 a_b of every particle as the last evaluation left it (the offset the step
     // moved the particles with), for ContinuityEquation: 0 for boundary particles, which do not

@@ -16,6 +16,7 @@ struct Oscillator
     static constexpr int Dim = 1;
     static constexpr bool hasXsph = false;
     static constexpr bool hasTransport = false;
+    static constexpr bool hasStress = false;
     double omega2 = 4.0;
     int evaluations = 0;
     ParticleSet<1> ps;
@@ -34,6 +35,8 @@ struct Oscillator
     Vec<1> positionRate(std::size_t i) const { return ps.v[i]; }
     bool movesParticle(std::size_t) const { return true; }
     bool evolvesDensity(std::size_t) const { return true; }
+    bool slidesParticle(std::size_t) const { return false; }
+    void beginStep(double) {}
     void wrap(Vec<1>&) const {}
     void computeRates(double)
     {
