@@ -50,20 +50,69 @@ add_test(NAME fuzzDictionary
                  ${PROJECT_SOURCE_DIR}/tutorials ${SPH_TEST_WORK}/fuzz ${SPH_FUZZ_SECONDS})
 set_tests_properties(fuzzDictionary PROPERTIES LABELS fuzz TIMEOUT 600)
 
-# Smoke: every tutorial for a short physical time (its own dictionaries otherwise unchanged).
-# name:physical time of the smoke run
-foreach(entry couette:0.2 poiseuille:0.2 poiseuilleRe50:0.2 damBreak:0.002 damBreakClosedTank:0.005
-              ringCollision:2e-6 oscillatingPlate:0.002 periodicHill:0.02)
-    string(REPLACE ":" ";" parts ${entry})
-    list(GET parts 0 tutorial)
-    list(GET parts 1 smokeEnd)
+# The table of scenes (tutorials/scenes): SPH_SCENES lists the scene names in the table's order,
+# SPH_SCENE_<name>_<column> holds each value. Editing the table re-configures.
+set(SPH_SCENE_TABLE ${PROJECT_SOURCE_DIR}/tutorials/scenes)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${SPH_SCENE_TABLE})
+file(STRINGS ${SPH_SCENE_TABLE} sceneLines)
+set(SPH_SCENES "")
+set(sceneColumns "")
+foreach(line IN LISTS sceneLines)
+    if(line MATCHES "^[ \t]*(#|$)")
+        continue()
+    endif()
+    string(STRIP "${line}" line)
+    string(REGEX REPLACE "[ \t]+" ";" words "${line}")
+    list(LENGTH words nWords)
+    if(NOT sceneColumns)
+        set(sceneColumns ${words})
+        list(LENGTH sceneColumns nColumns)
+        foreach(required name application tutorial smokeEnd restartEnd restartMode restartEdits)
+            if(NOT required IN_LIST sceneColumns)
+                message(FATAL_ERROR "${SPH_SCENE_TABLE}: the header line has no column '${required}'")
+            endif()
+        endforeach()
+        continue()
+    endif()
+    if(NOT nWords EQUAL nColumns)
+        message(FATAL_ERROR "${SPH_SCENE_TABLE}: the row '${line}' has ${nWords} words, "
+                            "the header names ${nColumns} columns")
+    endif()
+    list(FIND sceneColumns name nameIndex)
+    list(GET words ${nameIndex} scene)
+    if(scene IN_LIST SPH_SCENES)
+        message(FATAL_ERROR "${SPH_SCENE_TABLE}: the scene '${scene}' has two rows")
+    endif()
+    list(APPEND SPH_SCENES ${scene})
+    foreach(column IN LISTS sceneColumns)
+        list(FIND sceneColumns ${column} index)
+        list(GET words ${index} SPH_SCENE_${scene}_${column})
+    endforeach()
+    # the table's application must be the one the tutorial's controlDict names
+    set(controlDict ${PROJECT_SOURCE_DIR}/${SPH_SCENE_${scene}_tutorial}/system/controlDict)
+    if(NOT EXISTS ${controlDict})
+        message(FATAL_ERROR "${SPH_SCENE_TABLE}: scene '${scene}': no ${controlDict}")
+    endif()
+    file(STRINGS ${controlDict} application REGEX "^[ \t]*application[ \t]")
+    string(REGEX REPLACE "^[ \t]*application[ \t]+([A-Za-z0-9_.-]+).*" "\\1" application "${application}")
+    if(NOT application STREQUAL SPH_SCENE_${scene}_application)
+        message(FATAL_ERROR "${SPH_SCENE_TABLE}: scene '${scene}' has application "
+                            "'${SPH_SCENE_${scene}_application}', ${controlDict} says '${application}'")
+    endif()
+endforeach()
+
+# Smoke: every scene for a short physical time (its own dictionaries otherwise unchanged), and
+# the same run on 1 and 2 threads byte for byte; the table's column smokeEnd.
+foreach(tutorial IN LISTS SPH_SCENES)
+    set(tutorialDir ${PROJECT_SOURCE_DIR}/${SPH_SCENE_${tutorial}_tutorial})
+    set(smokeEnd ${SPH_SCENE_${tutorial}_smokeEnd})
     add_test(NAME smoke_${tutorial}
              COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/smoke/smokeTutorial.sh ${CMAKE_BINARY_DIR}/bin
-                     ${PROJECT_SOURCE_DIR}/tutorials/${tutorial} ${SPH_TEST_WORK}/smoke ${smokeEnd})
+                     ${tutorialDir} ${SPH_TEST_WORK}/smoke ${smokeEnd})
     set_tests_properties(smoke_${tutorial} PROPERTIES LABELS smoke)
     add_test(NAME threadsIdentical_${tutorial}
              COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/smoke/threadsIdentical.sh ${CMAKE_BINARY_DIR}/bin
-                     ${PROJECT_SOURCE_DIR}/tutorials/${tutorial} ${SPH_TEST_WORK}/threads ${smokeEnd})
+                     ${tutorialDir} ${SPH_TEST_WORK}/threads ${smokeEnd})
     set_tests_properties(threadsIdentical_${tutorial} PROPERTIES LABELS smoke)
 endforeach()
 
@@ -74,24 +123,32 @@ endforeach()
 # The solids run coarse: the rings at dx = 2 mm (in contact throughout); a plate of half the
 # length at H/dx = 4 (period 0.09 s), restarted after the tip's first zero crossing and
 # stopping early once the period is measured (the monitor's crossings must survive the restart).
-# The case edits (run in both copies), by tutorial:
-set(restartEdit_damBreak "sph_set constant/damBreakProperties dx 2.286e-3 && sph_set constant/damBreakProperties tankHeight 0.17145")
-set(restartEdit_periodicHill "sph_set constant/periodicHillProperties resolution 10")
-set(restartEdit_ringCollision "sph_set constant/ringProperties dx 0.002")
-set(restartEdit_oscillatingPlate "sph_set constant/plateProperties dx 0.005 && sph_set constant/plateProperties length 0.1")
-foreach(entry couette:0.2:restart poiseuille:0.2:latestTime poiseuilleRe50:0.2:restart damBreak:0.04:restartFrom
-              periodicHill:0.4:restart ringCollision:1e-4:restart oscillatingPlate:0.1:restartFrom)
-    string(REPLACE ":" ";" parts ${entry})
-    list(GET parts 0 tutorial)
-    list(GET parts 1 restartEnd)
-    list(GET parts 2 restartMode)
+# The table's columns restartEnd, restartMode and restartEdits (FILE:KEY=VALUE,... run as
+# sph_set in both copies).
+foreach(tutorial IN LISTS SPH_SCENES)
+    set(restartEnd ${SPH_SCENE_${tutorial}_restartEnd})
+    if(restartEnd STREQUAL "-")
+        continue()
+    endif()
+    set(restartMode ${SPH_SCENE_${tutorial}_restartMode})
     set(edit true)
-    if(DEFINED restartEdit_${tutorial})
-        set(edit "${restartEdit_${tutorial}}")
+    if(NOT SPH_SCENE_${tutorial}_restartEdits STREQUAL "-")
+        set(edit "")
+        string(REPLACE "," ";" edits "${SPH_SCENE_${tutorial}_restartEdits}")
+        foreach(e IN LISTS edits)
+            if(NOT e MATCHES "^([^:]+):([^=]+)=(.+)$")
+                message(FATAL_ERROR "${SPH_SCENE_TABLE}: scene '${tutorial}': restart edit '${e}' "
+                                    "is not FILE:KEY=VALUE")
+            endif()
+            if(NOT edit STREQUAL "")
+                string(APPEND edit " && ")
+            endif()
+            string(APPEND edit "sph_set ${CMAKE_MATCH_1} ${CMAKE_MATCH_2} ${CMAKE_MATCH_3}")
+        endforeach()
     endif()
     add_test(NAME restartExact_${tutorial}
              COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/regression/restartExact.sh ${CMAKE_BINARY_DIR}/bin
-                     ${PROJECT_SOURCE_DIR}/tutorials/${tutorial} ${SPH_TEST_WORK}/restart
+                     ${PROJECT_SOURCE_DIR}/${SPH_SCENE_${tutorial}_tutorial} ${SPH_TEST_WORK}/restart
                      ${restartEnd} ${restartMode} ${edit})
     set_tests_properties(restartExact_${tutorial} PROPERTIES LABELS regression)
 endforeach()

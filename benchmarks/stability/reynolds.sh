@@ -10,8 +10,13 @@
 # 16 s) up to Re 20; 48 s (3 x) at Re 50 and 100 (the number of steps grows as Re: CPU budget).
 # Results: results/reynolds<Scene>.csv, results/reynolds<Scene>.png.
 #
-# The baseline runs the tutorial application; the artificial-viscosity and density-diffusion
-# variants run <scene>StabSPH (channelStabSPH.cpp: the same program plus those two terms).
+# The baseline runs the tutorial application (tutorials/scenes); the artificial-viscosity and
+# density-diffusion variants run <scene>StabSPH (channelStabSPH.cpp: the same program plus those
+# two terms).
+
+# The scene's application (tutorials/scenes) and its twin with the two extra terms.
+sceneApp() { sph_scene "$1" application; }
+stabApp() { local app; app=$(sceneApp "$1") && echo "${app%SPH}StabSPH"; }
 
 reynoldsCase()   # reynoldsCase SCENE RE C0FACTOR -> sets RE_EDITS and RE_PB (rho0 c0^2)
 {
@@ -58,9 +63,9 @@ CURE_TV="system/sphSchemes:transportVelocity={ backgroundPressure @PB@; }"
 CURE_DD="system/sphSchemes:densityDiffusion=0.1"
 cureVariants()   # cureVariants SCENE
 {
-    REYNOLDS_T=160 reynoldsVariant "$1" boundaryParticles 1 "${1}SPH" "${CURE_WALLS[@]}"
-    REYNOLDS_T=160 reynoldsVariant "$1" boundaryParticlesTV 1 "${1}SPH" "${CURE_WALLS[@]}" "$CURE_TV"
-    REYNOLDS_T=160 reynoldsVariant "$1" boundaryParticlesTVDD 1 "${1}SPH" "${CURE_WALLS[@]}" "$CURE_TV" "$CURE_DD"
+    REYNOLDS_T=160 reynoldsVariant "$1" boundaryParticles 1 "$(sceneApp "$1")" "${CURE_WALLS[@]}"
+    REYNOLDS_T=160 reynoldsVariant "$1" boundaryParticlesTV 1 "$(sceneApp "$1")" "${CURE_WALLS[@]}" "$CURE_TV"
+    REYNOLDS_T=160 reynoldsVariant "$1" boundaryParticlesTVDD 1 "$(sceneApp "$1")" "${CURE_WALLS[@]}" "$CURE_TV" "$CURE_DD"
 }
 
 # The cure against the sound speed (a two-parameter map, c0 x Re): the full cure at c0 x 0.5
@@ -69,7 +74,7 @@ cureC0Variants()   # cureC0Variants SCENE
 {
     local f
     for f in 0.5 2; do
-        REYNOLDS_T=160 reynoldsVariant "$1" "boundaryParticlesTVDD_c0x$f" "$f" "${1}SPH" \
+        REYNOLDS_T=160 reynoldsVariant "$1" "boundaryParticlesTVDD_c0x$f" "$f" "$(sceneApp "$1")" \
             "${CURE_WALLS[@]}" "$CURE_TV" "$CURE_DD"
     done
 }
@@ -80,7 +85,7 @@ rerunRows()   # rerunRows TITLE VARIANTS_REGEX FUNCTION
 {
     local title=$1 variants=$2 fn=$3
     for RS in poiseuille couette; do
-        TUTORIAL=$RS
+        TUTORIAL=$(sph_scene "$RS" tutorial) || exit 2
         CSVNAME=reynolds${RS^}
         RE_LIST="5 20 50"
         [ "$RS" = couette ] && RE_LIST="5 50"
@@ -101,17 +106,17 @@ for RS in ${REYNOLDS_SCENES-poiseuille couette}; do
     RE_LIST="5 20 50"
     [ "$RS" = couette ] && RE_LIST="5 50"
     [ $QUICK = 1 ] && RE_LIST="5"
-    TUTORIAL=$RS
+    TUTORIAL=$(sph_scene "$RS" tutorial) || exit 2
     CSVNAME=reynolds${RS^}
     echo "scene,sweep,label,edits,endTime,classification,reason,error,wallSeconds" > "$RESULTS/$CSVNAME.csv"
     echo "== Reynolds study, $RS (work folder $WORK/$RS)"
-    reynoldsVariant "$RS" tutorial 1 "${RS}SPH"
-    reynoldsVariant "$RS" densityDiffusion0.1 1 "${RS}StabSPH" "system/sphSchemes:densityDiffusion=0.1"
+    reynoldsVariant "$RS" tutorial 1 "$(sceneApp "$RS")"
+    reynoldsVariant "$RS" densityDiffusion0.1 1 "$(stabApp "$RS")" "system/sphSchemes:densityDiffusion=0.1"
     if [ "$RS" = poiseuille ]; then
-        reynoldsVariant "$RS" noSlipGhosts 1 "${RS}SPH" "system/sphSchemes:ghostVelocity=noSlip"
-        reynoldsVariant "$RS" c0x0.5 0.5 "${RS}SPH"
-        reynoldsVariant "$RS" c0x2 2 "${RS}SPH"
-        reynoldsVariant "$RS" zeta1_0.05 1 "${RS}StabSPH" "system/sphSchemes:artificialViscosity={ zeta1 0.05; zeta2 0; }"
+        reynoldsVariant "$RS" noSlipGhosts 1 "$(sceneApp "$RS")" "system/sphSchemes:ghostVelocity=noSlip"
+        reynoldsVariant "$RS" c0x0.5 0.5 "$(sceneApp "$RS")"
+        reynoldsVariant "$RS" c0x2 2 "$(sceneApp "$RS")"
+        reynoldsVariant "$RS" zeta1_0.05 1 "$(stabApp "$RS")" "system/sphSchemes:artificialViscosity={ zeta1 0.05; zeta2 0; }"
     fi
     cureVariants "$RS"
     if [ $QUICK = 0 ]; then
@@ -131,21 +136,21 @@ done
 # (when REYNOLDS_SCENES is unset, or with REYNOLDS_COST=1; the 160 s run only with
 # REYNOLDS_LONG=1)
 if [ $QUICK = 0 ] && { [ -z "${REYNOLDS_SCENES+set}" ] || [ "${REYNOLDS_COST:-0}" = 1 ]; }; then
-    TUTORIAL=poiseuille
+    TUTORIAL=$(sph_scene poiseuille tutorial) || exit 2
     CSVNAME=cureCostPoiseuille
     echo "scene,sweep,label,edits,endTime,classification,reason,error,wallSeconds" > "$RESULTS/$CSVNAME.csv"
     echo "== cures' accuracy cost, Poiseuille Re 5 at the tutorial resolution dx 1e-4"
     BASE=("system/controlDict:endTime=16")
-    APP=poiseuilleSPH
+    APP=$(sceneApp poiseuille)
     point poiseuille cost tutorial
     point poiseuille cost c0x0.5 "constant/equationOfState:c0=0.008"
     point poiseuille cost c0x2 "constant/equationOfState:c0=0.032"
-    APP=poiseuilleStabSPH
+    APP=$(stabApp poiseuille)
     point poiseuille cost zeta1_0.05 "system/sphSchemes:artificialViscosity={ zeta1 0.05; zeta2 0; }"
     point poiseuille cost densityDiffusion0.1 "system/sphSchemes:densityDiffusion=0.1"
     if [ "${REYNOLDS_LONG:-0}" = 1 ]; then
         BASE=("system/controlDict:endTime=160" "system/controlDict:writeInterval=16")
-        APP=poiseuilleSPH
+        APP=$(sceneApp poiseuille)
         point poiseuille long160 tutorial
     fi
     unset CSVNAME
@@ -155,10 +160,10 @@ fi
 # the negative pressures where the tensile instability lives), Re 50 and 20, with REYNOLDS_P0=1;
 # rows appended to results/reynoldsPoiseuille.csv.
 if [ $QUICK = 0 ] && [ "${REYNOLDS_P0:-0}" = 1 ]; then
-    TUTORIAL=poiseuille
+    TUTORIAL=$(sph_scene poiseuille tutorial) || exit 2
     CSVNAME=reynoldsPoiseuille
     echo "== background pressure, Poiseuille"
-    APP=poiseuilleSPH
+    APP=$(sceneApp poiseuille)
     BASE=("constant/channelProperties:dx=2e-4" "system/controlDict:endTime=48" "system/controlDict:writeInterval=16")
     reynoldsCase poiseuille 50 1
     point poiseuille p0_0.05rhoc2 50 "${RE_EDITS[@]}" "constant/equationOfState:p0=0.78125"
@@ -182,9 +187,9 @@ fi
 # does the plane shear flow go unstable too once its walls have been sheared as long as the
 # Poiseuille runs that failed? Row appended to results/reynoldsCouette.csv.
 if [ $QUICK = 0 ] && [ "${REYNOLDS_COUETTE_LONG:-0}" = 1 ]; then
-    TUTORIAL=couette
+    TUTORIAL=$(sph_scene couette tutorial) || exit 2
     CSVNAME=reynoldsCouette
-    APP=couetteSPH
+    APP=$(sceneApp couette)
     BASE=("constant/channelProperties:dx=2e-4" "system/controlDict:endTime=160" "system/controlDict:writeInterval=16")
     reynoldsCase couette 50 1
     point couette tutorial160s 50 "${RE_EDITS[@]}"
@@ -194,10 +199,10 @@ fi
 # Stronger artificial viscosity, zeta1 0.2, Re 50 and 20, with REYNOLDS_AV=1 (rows appended to
 # results/reynoldsPoiseuille.csv): zeta1 0.05 delayed the Re-50 blow-up the most.
 if [ $QUICK = 0 ] && [ "${REYNOLDS_AV:-0}" = 1 ]; then
-    TUTORIAL=poiseuille
+    TUTORIAL=$(sph_scene poiseuille tutorial) || exit 2
     CSVNAME=reynoldsPoiseuille
     RE_LIST="50 20"
-    reynoldsVariant poiseuille zeta1_0.2 1 poiseuilleStabSPH "system/sphSchemes:artificialViscosity={ zeta1 0.2; zeta2 0; }"
+    reynoldsVariant poiseuille zeta1_0.2 1 "$(stabApp poiseuille)" "system/sphSchemes:artificialViscosity={ zeta1 0.2; zeta2 0; }"
     unset CSVNAME
 fi
 
@@ -205,9 +210,9 @@ fi
 # REYNOLDS_FINE=1 (row appended to results/reynoldsPoiseuille.csv): is the onset strain the
 # same as at dx 2e-4?
 if [ $QUICK = 0 ] && [ "${REYNOLDS_FINE:-0}" = 1 ]; then
-    TUTORIAL=poiseuille
+    TUTORIAL=$(sph_scene poiseuille tutorial) || exit 2
     CSVNAME=reynoldsPoiseuille
-    APP=poiseuilleSPH
+    APP=$(sceneApp poiseuille)
     BASE=("system/controlDict:endTime=48" "system/controlDict:writeInterval=16")
     reynoldsCase poiseuille 50 1
     point poiseuille tutorial_dx1e-4 50 "${RE_EDITS[@]}"
