@@ -88,6 +88,11 @@ foreach(line IN LISTS sceneLines)
         list(FIND sceneColumns ${column} index)
         list(GET words ${index} SPH_SCENE_${scene}_${column})
     endforeach()
+    if(DEFINED SPH_SCENE_${scene}_validation AND NOT SPH_SCENE_${scene}_validation STREQUAL "-"
+       AND NOT IS_DIRECTORY ${PROJECT_SOURCE_DIR}/validation/${SPH_SCENE_${scene}_validation})
+        message(FATAL_ERROR "${SPH_SCENE_TABLE}: scene '${scene}': no folder "
+                            "validation/${SPH_SCENE_${scene}_validation}")
+    endif()
     # the table's application must be the one the tutorial's controlDict names
     set(controlDict ${PROJECT_SOURCE_DIR}/${SPH_SCENE_${scene}_tutorial}/system/controlDict)
     if(NOT EXISTS ${controlDict})
