@@ -1,7 +1,13 @@
-# One executable per application; each links the core library and instantiates its own Model.
+# The solver modules, modules/<scene>/ (header-only): each scene's set-up, run, monitors and
+# geometry, shared by its applications and utilities; included as "modules/<scene>/<File>.hpp".
+add_library(sphModules INTERFACE)
+target_include_directories(sphModules INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(sphModules INTERFACE sph)
+
+# One executable per application; each instantiates its solver module with its own Model.
 function(sph_application name)
     add_executable(${name} ${ARGN})
-    target_link_libraries(${name} PRIVATE sph)
+    target_link_libraries(${name} PRIVATE sphModules)
     set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 endfunction()
 

@@ -2,7 +2,7 @@
 add_subdirectory(stability)
 
 add_executable(channelThroughput channelThroughput.cpp)
-target_link_libraries(channelThroughput PRIVATE sph)
+target_link_libraries(channelThroughput PRIVATE sphModules)
 set_target_properties(channelThroughput PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 if(SPH_BUILD_TESTS)
     # A tiny smoke run, so the benchmark keeps working; its figures mean nothing.

@@ -8,8 +8,8 @@
 // (N x N particles), so the largest default case has 102,400 fluid particles.
 #include "../applications/poiseuilleSPH/PoiseuilleModel.hpp"
 
+#include "modules/channelFlow/ChannelParameters.hpp"
 #include "sph/scene/FluidScene.hpp"
-#include "sph/setups/ChannelFlow.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -62,7 +62,7 @@ double residentBytes()
 double runOnce(int N, int steps, std::size_t& particles, std::size_t& ghosts, double& bytes)
 {
     const double before = residentBytes();
-    setups::ChannelParameters ch;
+    modules::ChannelParameters ch;
     ch.width = 4e-3;
     ch.length = 4e-3;
     ch.dx = ch.width / N;

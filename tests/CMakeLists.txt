@@ -2,7 +2,7 @@
 #   unit (seconds), smoke (every tutorial for a few steps), validation (coarse gates).
 function(sph_unit_test name)
     add_executable(${name} ${ARGN})
-    target_link_libraries(${name} PRIVATE sph Boost::unit_test_framework)
+    target_link_libraries(${name} PRIVATE sphModules Boost::unit_test_framework)
     target_compile_definitions(${name} PRIVATE BOOST_TEST_DYN_LINK)
     set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
     add_test(NAME ${name} COMMAND ${name})

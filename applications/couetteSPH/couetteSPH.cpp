@@ -3,13 +3,15 @@
 // analytic series of Morris, Fox & Zhu (1997) in validation/couette.
 #include "CouetteModel.hpp"
 
-#include "sph/setups/RunChannelFlow.hpp"
+#include "modules/channelFlow/ChannelFlow.hpp"
+#include "sph/setups/SolverModule.hpp"
 
 int main(int argc, char** argv)
 {
-    return sph::setups::runChannelFlow<CouetteModel>(
-        argc, argv, "couetteSPH", sph::setups::ChannelDrive::MovingPlate,
+    return sph::setups::runModule<sph::modules::ChannelFlow<CouetteModel>>(
+        argc, argv, "couetteSPH",
         "Start-up of plane Couette flow between a fixed and a sliding plate (weakly-compressible\n"
         "SPH, ghost-particle walls, periodic in x). Reads system/controlDict, system/sphSchemes,\n"
-        "constant/transportProperties, constant/equationOfState, constant/channelProperties.");
+        "constant/transportProperties, constant/equationOfState, constant/channelProperties.",
+        sph::modules::ChannelDrive::MovingPlate);
 }

@@ -3,11 +3,12 @@
 // stress and XSPH.
 #include "DamBreakModel.hpp"
 
-#include "sph/setups/RunDamBreak.hpp"
+#include "modules/damBreak/DamBreak.hpp"
+#include "sph/setups/SolverModule.hpp"
 
 int main(int argc, char** argv)
 {
-    return sph::setups::runDamBreak<DamBreakModel>(
+    return sph::setups::runModule<sph::modules::DamBreak<DamBreakModel>>(
         argc, argv, "damBreakSPH",
         "Collapse of a water column in a tank (weakly-compressible SPH with a free surface,\n"
         "boundary-particle walls, artificial viscosity, artificial stress, XSPH). Reads\n"

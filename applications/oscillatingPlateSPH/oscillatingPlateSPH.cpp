@@ -3,11 +3,12 @@
 // motion against thin-plate theory.
 #include "OscillatingPlateModel.hpp"
 
-#include "sph/setups/RunOscillatingPlate.hpp"
+#include "modules/oscillatingPlate/OscillatingPlate.hpp"
+#include "sph/setups/SolverModule.hpp"
 
 int main(int argc, char** argv)
 {
-    return sph::setups::runOscillatingPlate<OscillatingPlateModel>(
+    return sph::setups::runModule<sph::modules::OscillatingPlate<OscillatingPlateModel>>(
         argc, argv, "oscillatingPlateSPH",
         "Cantilever plate in its first bending mode (SPH elastic solid), period against thin-plate\n"
         "theory. Reads system/controlDict, system/sphSchemes, constant/solidProperties,\n"

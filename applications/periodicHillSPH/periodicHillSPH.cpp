@@ -2,11 +2,12 @@
 // between curved boundary-particle walls, driven to a bulk velocity, run to steady state.
 #include "PeriodicHillModel.hpp"
 
-#include "sph/setups/RunPeriodicHill.hpp"
+#include "modules/periodicHill/PeriodicHill.hpp"
+#include "sph/setups/SolverModule.hpp"
 
 int main(int argc, char** argv)
 {
-    return sph::setups::runPeriodicHill<PeriodicHillModel>(
+    return sph::setups::runModule<sph::modules::PeriodicHill<PeriodicHillModel>>(
         argc, argv, "periodicHillSPH",
         "Laminar flow over periodic hills (weakly-compressible SPH, boundary particles on the\n"
         "curved wall, body force controlled to the bulk velocity, stops at steady state). Reads\n"

@@ -3,14 +3,16 @@
 // against the analytic series of Morris, Fox & Zhu (1997) in validation/poiseuille.
 #include "PoiseuilleModel.hpp"
 
-#include "sph/setups/RunChannelFlow.hpp"
+#include "modules/channelFlow/ChannelFlow.hpp"
+#include "sph/setups/SolverModule.hpp"
 
 int main(int argc, char** argv)
 {
-    return sph::setups::runChannelFlow<PoiseuilleModel>(
-        argc, argv, "poiseuilleSPH", sph::setups::ChannelDrive::BodyForce,
+    return sph::setups::runModule<sph::modules::ChannelFlow<PoiseuilleModel>>(
+        argc, argv, "poiseuilleSPH",
         "Start-up of plane Poiseuille flow driven by a body force between two fixed plates\n"
         "(weakly-compressible SPH, ghost-particle walls, periodic in x). Reads system/controlDict,\n"
         "system/sphSchemes, constant/transportProperties, constant/equationOfState,\n"
-        "constant/channelProperties.");
+        "constant/channelProperties.",
+        sph::modules::ChannelDrive::BodyForce);
 }

@@ -3,11 +3,12 @@
 // artificial stress (principal axes) and XSPH.
 #include "RingCollisionModel.hpp"
 
-#include "sph/setups/RunRingCollision.hpp"
+#include "modules/ringCollision/RingCollision.hpp"
+#include "sph/setups/SolverModule.hpp"
 
 int main(int argc, char** argv)
 {
-    return sph::setups::runRingCollision<RingCollisionModel>(
+    return sph::setups::runModule<sph::modules::RingCollision<RingCollisionModel>>(
         argc, argv, "ringCollisionSPH",
         "Collision of two elastic rings (SPH elastic solid: Jaumann-rate Hooke's law, artificial\n"
         "viscosity, artificial stress in principal axes, XSPH). Reads system/controlDict,\n"

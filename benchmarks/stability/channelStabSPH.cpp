@@ -1,19 +1,20 @@
 // channelStabSPH: couetteSPH / poiseuilleSPH for the stability study (benchmarks/stability),
-// built twice (couetteStabSPH, poiseuilleStabSPH). The same setup (runChannelFlow) and the same
-// terms as the tutorial applications, plus two optional library terms the tutorial Models do
-// not list, so that their effect on the high-Reynolds channel instability (seed paper §5.1) can
-// be measured:  artificialViscosity { zeta1 ..; zeta2 ..; }  (seed eqs. 16-17),
+// built twice (couetteStabSPH, poiseuilleStabSPH). The same module (modules::ChannelFlow) and
+// the same terms as the tutorial applications, plus two optional library terms the tutorial
+// Models do not list, so that their effect on the high-Reynolds channel instability (seed paper
+// §5.1) can be measured:  artificialViscosity { zeta1 ..; zeta2 ..; }  (seed eqs. 16-17),
 // densityDiffusion delta  (Molteni & Colagrossi 2009), artificialStress { xi ..; n ..; }
 // (seed eqs. 18-21), xsph epsilon (seed eq. 22) and transportVelocity { backgroundPressure ..; }
 // (Adami, Hu & Adams 2013). With all absent (or off / 0) the program
 // computes what the tutorial application computes.
+#include "modules/channelFlow/ChannelFlow.hpp"
 #include "sph/boundary/GhostWalls.hpp"
 #include "sph/eos/Tait.hpp"
 #include "sph/integrators/IntegratorChoice.hpp"
 #include "sph/integrators/Leapfrog.hpp"
 #include "sph/integrators/PredictorCorrector.hpp"
 #include "sph/kernels/CubicSpline.hpp"
-#include "sph/setups/RunChannelFlow.hpp"
+#include "sph/setups/SolverModule.hpp"
 #include "sph/terms/ArtificialStress.hpp"
 #include "sph/terms/ArtificialViscosity.hpp"
 #include "sph/terms/BodyForce.hpp"
@@ -58,12 +59,14 @@ struct ChannelStabModel
 int main(int argc, char** argv)
 {
 #ifdef STAB_POISEUILLE
-    return sph::setups::runChannelFlow<ChannelStabModel>(
-        argc, argv, "poiseuilleSPH", sph::setups::ChannelDrive::BodyForce,
-        "poiseuilleSPH plus optional artificialViscosity and densityDiffusion (stability study).");
+    return sph::setups::runModule<sph::modules::ChannelFlow<ChannelStabModel>>(
+        argc, argv, "poiseuilleSPH",
+        "poiseuilleSPH plus optional artificialViscosity and densityDiffusion (stability study).",
+        sph::modules::ChannelDrive::BodyForce);
 #else
-    return sph::setups::runChannelFlow<ChannelStabModel>(
-        argc, argv, "couetteSPH", sph::setups::ChannelDrive::MovingPlate,
-        "couetteSPH plus optional artificialViscosity and densityDiffusion (stability study).");
+    return sph::setups::runModule<sph::modules::ChannelFlow<ChannelStabModel>>(
+        argc, argv, "couetteSPH",
+        "couetteSPH plus optional artificialViscosity and densityDiffusion (stability study).",
+        sph::modules::ChannelDrive::MovingPlate);
 #endif
 }

@@ -1,131 +1,157 @@
-// runChannelFlow<Model>: the whole of couetteSPH and poiseuilleSPH once their Model is fixed:
-// read the case, build the lattice, walls and terms, and run the time loop with output. The
-// case's wallModel picks the scene compiled for that wall treatment (boundary/WallChoice):
-// mirror ghosts, or boundary-particle rows behind the plates (setups/ChannelFlow).
-//
-// Case files read: system/controlDict (RunControl), system/sphSchemes (ModelCheck,
-// smoothingLengthRatio, reorderInterval, densityBand), constant/transportProperties and
-// constant/equationOfState (FluidProperties), constant/channelProperties (ChannelFlow).
+// modules::ChannelFlow<Model>: the solver module of couetteSPH and poiseuilleSPH (and of the
+// stability study's channel programs, benchmarks/stability), the drive (a sliding plate or a
+// body force) given by the application. Its stages (setups/SolverModule):
+//   read the case   system/controlDict (RunControl), system/sphSchemes (ModelCheck,
+//                   smoothingLengthRatio, reorderInterval, densityBand, wallModel, ghostVelocity,
+//                   noSlip), constant/transportProperties and constant/equationOfState
+//                   (FluidProperties), constant/channelProperties (ChannelParameters); the Mach
+//                   number of the expected largest speed;
+//   setUp           the case's wallModel picks the scene compiled for that wall treatment
+//                   (boundary/WallChoice): mirror ghosts, or boundary-particle rows behind the
+//                   plates (ChannelParameters); the lattice, walls and terms; the log;
+//   run             the time loop with .vtp/.pvd output and the fluid monitor;
+//   postProcess     nothing more (channelCompare measures the run against the analytic series).
 #pragma once
 
+#include "modules/channelFlow/ChannelParameters.hpp"
 #include "sph/boundary/WallChoice.hpp"
 #include "sph/core/Format.hpp"
+#include "sph/io/ArgList.hpp"
 #include "sph/io/CaseFiles.hpp"
-#include "sph/scene/Application.hpp"
 #include "sph/scene/FluidScene.hpp"
-#include "sph/scene/ModelCheck.hpp"
-#include "sph/setups/ChannelFlow.hpp"
 #include "sph/setups/FluidRunSettings.hpp"
+#include "sph/setups/SceneSetUp.hpp"
 
 #include <cmath>
 #include <cstdio>
-#include <iostream>
+#include <functional>
+#include <memory>
+#include <string>
 #include <type_traits>
 
-namespace sph::setups
+namespace sph::modules
 {
 
 template <class Model>
-int runChannelFlow(int argc, char** argv, const std::string& program, ChannelDrive drive,
-                   const std::string& description)
+class ChannelFlow
 {
-    return runApplication(argc, argv, program, description, [&](const io::ArgList& args) {
-        io::CaseFiles files(args.caseDir());
-        const auto settings = FluidRunSettings::read<Model>(files, program, false, &args);
-        const auto& control = settings.control;
-        const auto& schemes = *settings.schemes;
-        const Real hOverDx = settings.hOverDx;
-        using Ghosts = boundary::GhostWalls<2>;
-        const bool noSlipGhosts = schemes.found("ghostVelocity") &&
-                                  schemes.getWord("ghostVelocity", {"kinematic", "noSlip"}) == "noSlip";
-        const auto& fluid = settings.fluid;
-        const auto channel =
-            ChannelParameters::read(files.dict("constant/channelProperties"), drive, hOverDx);
-        const Real h = hOverDx * channel.dx;
+public:
+    ChannelFlow(io::CaseFiles& files, const std::string& program, const io::ArgList& args,
+                ChannelDrive drive)
+        : files_(files),
+          settings_(setups::FluidRunSettings::read<Model>(files, program, false, &args))
+    {
+        const auto& schemes = *settings_.schemes;
+        noSlipGhosts_ = schemes.found("ghostVelocity") &&
+                        schemes.getWord("ghostVelocity", {"kinematic", "noSlip"}) == "noSlip";
+        const auto& fluid = settings_.fluid;
+        channel_ = ChannelParameters::read(files.dict("constant/channelProperties"), drive,
+                                           settings_.hOverDx);
+        h_ = settings_.hOverDx * channel_.dx;
 
         // Expected largest speed, for the Mach-number check and the log.
-        const Real L = channel.width;
-        const Real uRef = drive == ChannelDrive::MovingPlate
-                              ? channel.wallVelocity.norm()
-                              : channel.bodyForce.norm() * L * L / (8.0 * fluid.nu);
-        const Real mach = uRef / fluid.c0;
-        const auto& eosDict = files.dict("constant/equationOfState");
-        if (mach >= 1.0)
-            eosDict.fatal("c0", "c0 = " + str(fluid.c0) + " is below the flow speed " +
-                                    str(uRef) + " (Mach " + str(mach) +
-                                    "): the weakly-compressible model needs Mach <= 0.1");
+        const Real L = channel_.width;
+        uRef_ = drive == ChannelDrive::MovingPlate
+                    ? channel_.wallVelocity.norm()
+                    : channel_.bodyForce.norm() * L * L / (8.0 * fluid.nu);
+        mach_ = setups::checkedMach(files.dict("constant/equationOfState"), fluid.c0, uRef_,
+                                    "the flow speed " + str(uRef_) + " (Mach " +
+                                        str(uRef_ / fluid.c0) + ")");
 
-        terms::TermContext<2> ctx;
-        ctx.h = h;
-        ctx.dx = channel.dx;
-        ctx.rho0 = fluid.rho0;
-        ctx.nu = fluid.nu;
-        ctx.c0 = fluid.c0;
-        ctx.bodyForce = channel.bodyForce;
-        ctx.schemes = &schemes;
-
-        const std::string wallModel = schemes.template get<std::string>("wallModel");
-        if (wallModel == boundary::GhostWalls<2>::name && schemes.found("noSlip") &&
+        wallModel_ = schemes.template get<std::string>("wallModel");
+        if (wallModel_ == boundary::GhostWalls<2>::name && schemes.found("noSlip") &&
             schemes.getWord("noSlip", {"wallVelocity", "extrapolated"}) == "extrapolated")
             schemes.fatal("noSlip", "'noSlip extrapolated' needs boundary-particle walls (wallModel "
                                     "boundaryParticles); ghost walls are no-slip by construction");
-        boundary::withChosenWalls<Model>(wallModel, [&](auto model) {
+    }
+
+    // The scene's type depends on the case's wallModel: it is built here, for the Model with
+    // those walls, and the run stage bound to it.
+    void setUp()
+    {
+        boundary::withChosenWalls<Model>(wallModel_, [&](auto model) {
             using M = typename decltype(model)::type;
-            using Walls = typename M::Boundary;
-            constexpr bool ghosts = std::is_same_v<Walls, boundary::GhostWalls<2>>;
-            auto particles = channel.particles(fluid.rho0);
-            const int wallRows = static_cast<int>(std::ceil(2.0 * hOverDx - 1e-9));
-            Walls walls = [&] {
-                if constexpr (ghosts)
-                    return channel.walls(noSlipGhosts ? Ghosts::GhostVelocity::NoSlip
-                                                      : Ghosts::GhostVelocity::Kinematic);
-                else
-                {
-                    channel.addBoundaryParticles(particles, fluid.rho0, wallRows);
-                    return channel.boundaryParticleWalls();
-                }
-            }();
-            FluidScene<M> scene(std::move(particles), channel.domain(), typename M::Kernel(h),
-                                fluid.tait(), M::Terms::fromCase(ctx), std::move(walls));
-            if constexpr (!ghosts)
-            {
-                // The plates are always wetted: their particles may pull as well as push (else the
-                // wall layers are repulsive wherever the pressure dips below p0, FluidScene), and
-                // the upper rows slide with the plate.
-                scene.allowWallSuction(true);
-                scene.slideWalls(true);
-            }
-            scene.sortByCell();
-
-            TimeStepLimits limits{h, fluid.c0, fluid.nu, channel.bodyForce.norm()};
-            std::printf("Model   : kernel %s, terms (%s), walls %s, integrator %s\n",
-                        M::Kernel::name, M::Terms::names().c_str(), Walls::name,
-                        integratorName<typename M::Integrator>().c_str());
-            const std::size_t nFluid = channel.layersAlong * std::size_t(channel.layersAcross);
-            std::printf("Channel : width %g m, length %g m, dx %g m (%d x %d = %zu particles), "
-                        "h = %g dx\n",
-                        channel.width, channel.length, channel.dx, channel.layersAlong,
-                        channel.layersAcross, nFluid, hOverDx);
-            if constexpr (!ghosts)
-                std::printf("Walls   : %zu boundary particles, %d staggered rows behind each plate\n",
-                            scene.particles().realCount() - nFluid, wallRows);
-            std::printf("Flow    : U_ref %g m/s, Re = U_ref width / nu = %g, Mach = U_ref / c0 = %g\n",
-                        uRef, uRef * L / fluid.nu, mach);
-            logTransportVelocity(scene, fluid);
-            std::printf("deltaT  : acoustic %g s, viscous %g s, body force %g s; safety factor %g\n",
-                        limits.acoustic(uRef), limits.viscous(), limits.force(),
-                        control.safetyFactor);
-            if (mach > 0.1 * (1 + 1e-9))  // not for Mach 0.1 itself (c0 = 10 U, the design rule)
-                std::printf("Warning : Mach %g > 0.1: density varies by more than about 1%%; "
-                            "raise c0 in constant/equationOfState\n",
-                            mach);
-            if (!control.adjustTimeStep && control.deltaT > limits.stable(uRef))
-                std::printf("Warning : the fixed deltaT %g is above the stability limit %g\n",
-                            control.deltaT, limits.stable(uRef));
-
-            runFluidScene<M>(scene, settings, files, limits, {});
+            setUpWith<M>();
         });
-    });
-}
+    }
 
-} // namespace sph::setups
+    void run() { run_(); }
+
+    void postProcess() {}
+
+private:
+    template <class M>
+    void setUpWith()
+    {
+        using Walls = typename M::Boundary;
+        using Ghosts = boundary::GhostWalls<2>;
+        constexpr bool ghosts = std::is_same_v<Walls, Ghosts>;
+        const auto& fluid = settings_.fluid;
+        const auto& channel = channel_;
+        const Real hOverDx = settings_.hOverDx;
+        // The channels' Models list no artificial stress: W(dx) is not given to the terms.
+        const auto ctx =
+            setups::fluidTermContext(settings_, h_, channel.dx, channel.bodyForce, 0.0);
+
+        auto particles = channel.particles(fluid.rho0);
+        const int wallRows = static_cast<int>(std::ceil(2.0 * hOverDx - 1e-9));
+        Walls walls = [&] {
+            if constexpr (ghosts)
+                return channel.walls(noSlipGhosts_ ? Ghosts::GhostVelocity::NoSlip
+                                                   : Ghosts::GhostVelocity::Kinematic);
+            else
+            {
+                channel.addBoundaryParticles(particles, fluid.rho0, wallRows);
+                return channel.boundaryParticleWalls();
+            }
+        }();
+        auto scene = std::make_shared<FluidScene<M>>(
+            std::move(particles), channel.domain(), typename M::Kernel(h_), fluid.tait(),
+            M::Terms::fromCase(ctx), std::move(walls));
+        if constexpr (!ghosts)
+        {
+            // The plates are always wetted: their particles may pull as well as push (else the
+            // wall layers are repulsive wherever the pressure dips below p0, FluidScene), and
+            // the upper rows slide with the plate.
+            scene->allowWallSuction(true);
+            scene->slideWalls(true);
+        }
+        scene->sortByCell();
+
+        const TimeStepLimits limits{h_, fluid.c0, fluid.nu, channel.bodyForce.norm()};
+        setups::logModel<M>();
+        const std::size_t nFluid = channel.layersAlong * std::size_t(channel.layersAcross);
+        std::printf("Channel : width %g m, length %g m, dx %g m (%d x %d = %zu particles), "
+                    "h = %g dx\n",
+                    channel.width, channel.length, channel.dx, channel.layersAlong,
+                    channel.layersAcross, nFluid, hOverDx);
+        if constexpr (!ghosts)
+            std::printf("Walls   : %zu boundary particles, %d staggered rows behind each plate\n",
+                        scene->particles().realCount() - nFluid, wallRows);
+        std::printf("Flow    : U_ref %g m/s, Re = U_ref width / nu = %g, Mach = U_ref / c0 = %g\n",
+                    uRef_, uRef_ * channel.width / fluid.nu, mach_);
+        setups::logTransportVelocity(*scene, fluid);
+        const auto& control = settings_.control;
+        std::printf("deltaT  : acoustic %g s, viscous %g s, body force %g s; safety factor %g\n",
+                    limits.acoustic(uRef_), limits.viscous(), limits.force(), control.safetyFactor);
+        setups::warnIfMachAbove01(mach_);
+        if (!control.adjustTimeStep && control.deltaT > limits.stable(uRef_))
+            std::printf("Warning : the fixed deltaT %g is above the stability limit %g\n",
+                        control.deltaT, limits.stable(uRef_));
+
+        run_ = [this, scene, limits] {
+            setups::runFluidScene<M>(*scene, settings_, files_, limits, {});
+        };
+    }
+
+    io::CaseFiles& files_;
+    setups::FluidRunSettings settings_;
+    bool noSlipGhosts_ = false;  // ghostVelocity noSlip (else kinematic)
+    ChannelParameters channel_;
+    Real h_ = 0;
+    Real uRef_ = 0, mach_ = 0;   // the expected largest speed and its Mach number
+    std::string wallModel_;
+    std::function<void()> run_;  // the run stage, bound to the scene setUp built
+};
+
+} // namespace sph::modules

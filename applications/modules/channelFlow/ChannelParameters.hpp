@@ -7,7 +7,8 @@
 //   boundaryParticles  seed §4.2: fixed rows behind each plate, staggered at (l + 1/2) dx so
 //                      that they continue the fluid lattice through the wall and each particle's
 //                      cell dx^2 tiles the wall exactly (as the periodic hill's staggered walls,
-//                      setups/PeriodicHill.hpp); enough rows to fill the kernel support (2h).
+//                      modules/periodicHill/PeriodicHillParameters); enough rows to fill the
+//                      kernel support (2h).
 //                      The upper rows carry and move with the plate's velocity. These walls do
 //                      not develop the high-Reynolds-number instability of the mirror ghosts
 //                      (benchmarks/stability/README.md).
@@ -33,7 +34,7 @@
 #include <functional>
 #include <string>
 
-namespace sph::setups
+namespace sph::modules
 {
 
 enum class ChannelDrive
@@ -61,8 +62,8 @@ struct ChannelParameters
         if (c.dx >= c.width)
             d.fatal("dx", "dx = " + str(c.dx) + " is not smaller than the channel width = " +
                               str(c.width));
-        c.layersAcross = wholeMultiple(d, "dx", "width", c.width, c.dx);
-        c.layersAlong = wholeMultiple(d, "dx", "length", c.length, c.dx);
+        c.layersAcross = setups::wholeMultiple(d, "dx", "width", c.width, c.dx);
+        c.layersAlong = setups::wholeMultiple(d, "dx", "length", c.length, c.dx);
         if (c.layersAcross < 4)
             d.fatal("dx", "only " + std::to_string(c.layersAcross) +
                               " particle layers across the channel; at least 4 are needed");
@@ -153,4 +154,4 @@ struct ChannelParameters
 
 };
 
-} // namespace sph::setups
+} // namespace sph::modules

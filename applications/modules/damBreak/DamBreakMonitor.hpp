@@ -17,7 +17,7 @@
 #include <filesystem>
 #include <limits>
 
-namespace sph::functionObjects
+namespace sph::modules
 {
 
 class DamBreakMonitor
@@ -60,4 +60,4 @@ private:
     Real a_, dx_, g_;
 };
 
-} // namespace sph::functionObjects
+} // namespace sph::modules

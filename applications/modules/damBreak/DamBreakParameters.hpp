@@ -26,7 +26,7 @@
 #include <cmath>
 #include <string>
 
-namespace sph::setups
+namespace sph::modules
 {
 
 struct DamBreakParameters
@@ -55,7 +55,7 @@ struct DamBreakParameters
             d.fatal("dx", "dx = " + str(p.dx) + " leaves fewer than 4 particles across the column (" +
                               str(p.columnWidth) + " x " + str(p.columnHeight) + ")");
         for (const char* key : {"columnWidth", "columnHeight", "tankLength", "tankHeight"})
-            wholeMultiple(d, key, key, d.get<double>(key), p.dx);
+            setups::wholeMultiple(d, key, key, d.get<double>(key), p.dx);
         g.allowKeys({"value", "dimensions"});
         p.gravity = g.get<Vec<2>>("value");
         if (!p.gravity.allFinite() || p.gravity[1] >= 0.0 || p.gravity[0] != 0.0)
@@ -115,4 +115,4 @@ struct DamBreakParameters
 
 };
 
-} // namespace sph::setups
+} // namespace sph::modules

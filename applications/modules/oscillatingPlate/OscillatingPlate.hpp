@@ -1,143 +1,178 @@
-// runOscillatingPlate<Model>: the whole of oscillatingPlateSPH once its Model is fixed: read the
-// case, build the clamped plate with its first-mode velocity, run with .vtp/.pvd output (U, p,
-// rho, stress components, von Mises), postProcessing/solidEnergy.csv every step and
-// postProcessing/plateTip.csv (time, tip displacement and velocity: the mean over the particles
-// of the last column, x > L - dx) every step, and measure the period:
-//   the tip starts at y = 0 moving up; its first downward zero crossing is at T/2 and the
-//   following upward one at T (linear interpolation between steps). The run stops one tenth of
-//   a theoretical period after that upward crossing, or at endTime; with endTime >= 1.1 T_theory
-//   and no period measured the run fails (exit 1).
-// Then it logs and writes postProcessing/plateSummary.csv: periodTheory, periodSPH (full cycle),
-// periodFromHalf (2 x the first crossing), relativeError = periodSPH / periodTheory - 1,
-// tipAmplitude (largest |tip displacement|), energyLoss (1 - E(end) / E0).
-//
-// Case files: system/controlDict, system/sphSchemes, constant/solidProperties (rho0 E nu),
-// constant/plateProperties (OscillatingPlateParameters).
+// modules::OscillatingPlate<Model>: the solver module of oscillatingPlateSPH. Its stages
+// (setups/SolverModule):
+//   read the case   system/controlDict, system/sphSchemes, constant/solidProperties (rho0 E nu),
+//                   constant/plateProperties (OscillatingPlateParameters);
+//   setUp           the clamped plate with its first-mode velocity, the terms, the log;
+//   run             the time loop with .vtp/.pvd output (U, p, rho, stress components, von
+//                   Mises), postProcessing/solidEnergy.csv every step and
+//                   postProcessing/plateTip.csv (time, tip displacement and velocity: the mean
+//                   over the particles of the last column, x > L - dx) every step, measuring the
+//                   period: the tip starts at y = 0 moving up; its first downward zero crossing
+//                   is at T/2 and the following upward one at T (linear interpolation between
+//                   steps). The run stops one tenth of a theoretical period after that upward
+//                   crossing, or at endTime;
+//   postProcess     the summary logged and written to postProcessing/plateSummary.csv:
+//                   periodTheory, periodSPH (full cycle), periodFromHalf (2 x the first
+//                   crossing), relativeError = periodSPH / periodTheory - 1, tipAmplitude
+//                   (largest |tip displacement|), energyLoss (1 - E(end) / E0); with endTime >=
+//                   1.1 T_theory and no period measured the run fails (exit 1).
 #pragma once
 
+#include "modules/oscillatingPlate/OscillatingPlateParameters.hpp"
+#include "sph/io/ArgList.hpp"
+#include "sph/io/CaseFiles.hpp"
 #include "sph/io/CsvWriter.hpp"
-#include "sph/scene/Application.hpp"
+#include "sph/io/VtpWriter.hpp"
 #include "sph/scene/SolidScene.hpp"
-#include "sph/setups/OscillatingPlate.hpp"
+#include "sph/setups/SceneSetUp.hpp"
 #include "sph/setups/SolidRunSettings.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <optional>
+#include <string>
+#include <vector>
 
-namespace sph::setups
+namespace sph::modules
 {
 
 template <class Model>
-int runOscillatingPlate(int argc, char** argv, const std::string& program,
-                        const std::string& description)
+class OscillatingPlate
 {
-    return runApplication(argc, argv, program, description, [&](const io::ArgList& args) {
-        io::CaseFiles files(args.caseDir());
-        const auto settings = SolidRunSettings::read<Model>(files, program, &args);
-        const auto& mat = settings.material;
+public:
+    OscillatingPlate(io::CaseFiles& files, const std::string& program, const io::ArgList& args)
+        : files_(files), settings_(setups::SolidRunSettings::read<Model>(files, program, &args))
+    {
         const Real dxCase = files.dict("constant/plateProperties").getPositive("dx");
-        const Real h = settings.hOverDx * dxCase;
-        const auto plate = OscillatingPlateParameters::read(files.dict("constant/plateProperties"), h);
-        const Real dx = plate.dx;
-        const typename Model::Kernel kernel(h);
+        h_ = settings_.hOverDx * dxCase;
+        plate_ = OscillatingPlateParameters::read(files.dict("constant/plateProperties"), h_);
+        dx_ = plate_.dx;
+    }
 
+    void setUp()
+    {
+        const auto& mat = settings_.material;
+        const typename Model::Kernel kernel(h_);
         std::vector<int> body;
-        auto particles = plate.particles(mat.rho0, mat.c0(), body);
-        SolidScene<Model> scene(std::move(particles), std::move(body), plate.domain(), kernel,
-                                mat.eos(), Model::Terms::fromCase(settings.termContext(dx, kernel)),
-                                typename Model::Boundary());
-        const auto limits = settings.limits(h, scene.terms());
-        const Real omega = plate.omega(mat.E, mat.nu, mat.rho0);
-        const Real Ttheory = 2.0 * M_PI / omega;
-        const Real tipSpeed = plate.Vf * mat.c0();
+        auto particles = plate_.particles(mat.rho0, mat.c0(), body);
+        scene_.emplace(std::move(particles), std::move(body), plate_.domain(), kernel, mat.eos(),
+                       Model::Terms::fromCase(settings_.termContext(dx_, kernel)),
+                       typename Model::Boundary());
+        limits_ = settings_.limits(h_, scene_->terms());
+        const Real omega = plate_.omega(mat.E, mat.nu, mat.rho0);
+        periodTheory_ = 2.0 * M_PI / omega;
+        const Real tipSpeed = plate_.Vf * mat.c0();
 
-        std::printf("Model   : kernel %s, terms (%s), walls %s, integrator %s\n",
-                    Model::Kernel::name, Model::Terms::names().c_str(), Model::Boundary::name,
-                    Model::Integrator::name);
+        setups::logModel<Model>();
         std::printf("Plate   : L %g m x H %g m, clamp %g m, dx %g m (H / dx = %d), h = %g dx; "
                     "%zu particles\n",
-                    plate.length, plate.thickness, plate.clampLength, dx, plate.ny,
-                    settings.hOverDx, scene.particles().realCount());
+                    plate_.length, plate_.thickness, plate_.clampLength, dx_, plate_.ny,
+                    settings_.hOverDx, scene_->particles().realCount());
         std::printf("Material: rho0 %g, E %g, nu %g: K %g, mu %g, c0 %g m/s, longitudinal %g m/s\n",
                     mat.rho0, mat.E, mat.nu, mat.bulkModulus(), mat.shearModulus(), mat.c0(),
                     mat.longitudinalSpeed());
         std::printf("Theory  : k L = %g, omega = %g rad/s, period %g s; tip speed %g m/s, "
                     "amplitude ~ %g m\n",
-                    plate.kL, omega, Ttheory, tipSpeed, tipSpeed / omega);
+                    plate_.kL, omega, periodTheory_, tipSpeed, tipSpeed / omega);
         std::printf("deltaT  : acoustic %g s, artificial viscosity %g s; safety factor %g\n",
-                    limits.acoustic(tipSpeed), limits.artificialViscosity(tipSpeed),
-                    settings.control.safetyFactor);
-        if (settings.control.endTime < 1.1 * Ttheory)
+                    limits_.acoustic(tipSpeed), limits_.artificialViscosity(tipSpeed),
+                    settings_.control.safetyFactor);
+        if (settings_.control.endTime < 1.1 * periodTheory_)
             std::printf("Note    : endTime %g s is shorter than 1.1 theoretical periods: the period "
-                        "may not be measured\n", settings.control.endTime);
+                        "may not be measured\n", settings_.control.endTime);
+    }
 
-        io::CsvWriter tipCsv(files.dir() / "postProcessing" / "plateTip.csv",
+    void run()
+    {
+        io::CsvWriter tipCsv(files_.dir() / "postProcessing" / "plateTip.csv",
                              {"time", "tipDisplacement", "tipVelocity", "tipX"},
-                             settings.resumeAfter());
-        const auto tip = [&]() {
-            const auto& ps = scene.particles();
-            Real y = 0, vy = 0, x = 0;
-            int count = 0;
-            for (std::size_t i = 0; i < ps.realCount(); ++i)
-                if (ps.id[i] % (plate.nx + plate.nClamp) == plate.nx + plate.nClamp - 1)
-                {
-                    y += ps.x[i][1];
-                    vy += ps.v[i][1];
-                    x += ps.x[i][0];
-                    ++count;
-                }
-            return Vec<3>(y / count, vy / count, x / count);
-        };
-        Real lastT = 0, lastY = 0, tHalf = -1, tFull = -1, amplitude = 0, E0 = 0, Eend = 0;
+                             settings_.resumeAfter());
         auto monitor = [&](Real t, long step, const functionObjects::SolidEnergy& e) {
-            if (step == 0) E0 = e.total();
-            Eend = e.total();
+            if (step == 0) E0_ = e.total();
+            Eend_ = e.total();
             const Vec<3> s = tip();
             tipCsv.row({t, s[0], s[1], s[2]});
-            amplitude = std::max(amplitude, std::abs(s[0]));
+            amplitude_ = std::max(amplitude_, std::abs(s[0]));
             if (step > 0)
             {
-                const auto crossing = [&]() { return lastT + (t - lastT) * lastY / (lastY - s[0]); };
-                if (tHalf < 0 && lastY > 0 && s[0] <= 0) tHalf = crossing();
-                else if (tHalf > 0 && tFull < 0 && lastY < 0 && s[0] >= 0) tFull = crossing();
+                const auto crossing = [&]() {
+                    return lastT_ + (t - lastT_) * lastY_ / (lastY_ - s[0]);
+                };
+                if (tHalf_ < 0 && lastY_ > 0 && s[0] <= 0) tHalf_ = crossing();
+                else if (tHalf_ > 0 && tFull_ < 0 && lastY_ < 0 && s[0] >= 0) tFull_ = crossing();
             }
-            lastT = t;
-            lastY = s[0];
+            lastT_ = t;
+            lastY_ = s[0];
         };
-        // The crossings found so far and the running figures go into every checkpoint.
-        const auto running = [&] {
-            return std::vector<Real*>{&lastT, &lastY, &tHalf, &tFull, &amplitude, &E0, &Eend};
-        };
-        runSolidScene<Model>(
-            scene, settings, files, limits, "body", monitor,
+        setups::runSolidScene<Model>(
+            *scene_, settings_, files_, limits_, "body", monitor,
             [&]() -> std::string {
-                if (tFull > 0 && lastT >= tFull + 0.1 * Ttheory)
+                if (tFull_ > 0 && lastT_ >= tFull_ + 0.1 * periodTheory_)
                     return "one full period measured (tip back through y = 0 upwards)";
                 return {};
             },
             [&] { return io::StateMap{{"plateMonitor", io::packScalars(running())}}; },
             [&](const io::CheckpointState& c) { c.unpackScalars("plateMonitor", running()); });
+    }
 
-        const Real err = tFull > 0 ? tFull / Ttheory - 1.0 : NAN;
+    void postProcess()
+    {
+        const Real Ttheory = periodTheory_;
+        const Real err = tFull_ > 0 ? tFull_ / Ttheory - 1.0 : NAN;
         std::printf("\nPlate summary (postProcessing/plateSummary.csv):\n"
                     "    periodTheory     %.6g s\n    periodSPH        %.6g s\n"
                     "    periodFromHalf   %.6g s\n    relativeError    %.6g\n"
                     "    tipAmplitude     %.6g m\n    energyLoss       %.6g\n",
-                    Ttheory, tFull, 2 * tHalf, err, amplitude, 1.0 - Eend / E0);
+                    Ttheory, tFull_, 2 * tHalf_, err, amplitude_, 1.0 - Eend_ / E0_);
         char text[512];
         std::snprintf(text, sizeof text,
                       "quantity,value\nperiodTheory,%.9g\nperiodSPH,%.9g\nperiodFromHalf,%.9g\n"
                       "relativeError,%.9g\ntipAmplitude,%.9g\nenergyLoss,%.9g\nHoverDx,%d\n",
-                      Ttheory, tFull, 2 * tHalf, err, amplitude, 1.0 - Eend / E0, plate.ny);
-        io::VtpWriter::writeFileAtomically(files.dir() / "postProcessing" / "plateSummary.csv", text);
+                      Ttheory, tFull_, 2 * tHalf_, err, amplitude_, 1.0 - Eend_ / E0_, plate_.ny);
+        io::VtpWriter::writeFileAtomically(files_.dir() / "postProcessing" / "plateSummary.csv",
+                                           text);
         // A run long enough to measure the period must have measured it (a shortened run, e.g.
         // the smoke test, only notes it).
-        if (tFull < 0 && settings.control.endTime >= 1.1 * Ttheory)
+        if (tFull_ < 0 && settings_.control.endTime >= 1.1 * Ttheory)
             throw FatalError("the tip did not complete a period before endTime = " +
-                             str(settings.control.endTime) + " s (theory: " + str(Ttheory) +
+                             str(settings_.control.endTime) + " s (theory: " + str(Ttheory) +
                              " s); raise endTime in system/controlDict");
-    });
-}
+    }
 
-} // namespace sph::setups
+private:
+    // The tip: mean position y, velocity v_y and position x of the last column's particles.
+    Vec<3> tip() const
+    {
+        const auto& ps = scene_->particles();
+        Real y = 0, vy = 0, x = 0;
+        int count = 0;
+        for (std::size_t i = 0; i < ps.realCount(); ++i)
+            if (ps.id[i] % (plate_.nx + plate_.nClamp) == plate_.nx + plate_.nClamp - 1)
+            {
+                y += ps.x[i][1];
+                vy += ps.v[i][1];
+                x += ps.x[i][0];
+                ++count;
+            }
+        return Vec<3>(y / count, vy / count, x / count);
+    }
+
+    // The crossings found so far and the running figures go into every checkpoint.
+    std::vector<Real*> running()
+    {
+        return {&lastT_, &lastY_, &tHalf_, &tFull_, &amplitude_, &E0_, &Eend_};
+    }
+
+    io::CaseFiles& files_;
+    setups::SolidRunSettings settings_;
+    Real h_ = 0, dx_ = 0;
+    OscillatingPlateParameters plate_;
+    Real periodTheory_ = 0;  // thin-plate theory's period 2 pi / omega
+    std::optional<SolidScene<Model>> scene_;
+    TimeStepLimits limits_;
+
+    Real lastT_ = 0, lastY_ = 0, tHalf_ = -1, tFull_ = -1, amplitude_ = 0, E0_ = 0, Eend_ = 0;
+};
+
+} // namespace sph::modules

@@ -28,7 +28,7 @@
 #include <cmath>
 #include <vector>
 
-namespace sph::setups
+namespace sph::modules
 {
 
 struct OscillatingPlateParameters
@@ -51,9 +51,9 @@ struct OscillatingPlateParameters
             d.fatal("thickness", "thickness = " + str(p.thickness) + " is more than a quarter of "
                                  "the length " + str(p.length) + ": not a thin plate, the "
                                  "theory compared with does not apply");
-        p.nx = wholeMultiple(d, "length", "length", p.length, p.dx);
-        p.ny = wholeMultiple(d, "thickness", "thickness", p.thickness, p.dx);
-        p.nClamp = wholeMultiple(d, "clampLength", "clampLength", p.clampLength, p.dx);
+        p.nx = setups::wholeMultiple(d, "length", "length", p.length, p.dx);
+        p.ny = setups::wholeMultiple(d, "thickness", "thickness", p.thickness, p.dx);
+        p.nClamp = setups::wholeMultiple(d, "clampLength", "clampLength", p.clampLength, p.dx);
         if (p.ny < 4)
             d.fatal("dx", "dx = " + str(p.dx) + " leaves " + std::to_string(p.ny) +
                               " particles across the thickness; at least 4 are needed");
@@ -111,4 +111,4 @@ struct OscillatingPlateParameters
     }
 };
 
-} // namespace sph::setups
+} // namespace sph::modules

@@ -13,7 +13,7 @@
 
 #include "sph/core/Types.hpp"
 
-namespace sph::control
+namespace sph::modules
 {
 
 class BulkVelocityController
@@ -48,4 +48,4 @@ private:
     Real target_, kp_, ki_, integral_, force_;
 };
 
-} // namespace sph::control
+} // namespace sph::modules

@@ -11,7 +11,7 @@
 #include <algorithm>
 #include <cmath>
 
-namespace sph::geometry
+namespace sph::modules
 {
 
 class HillProfile
@@ -85,4 +85,4 @@ private:
     bool flat_ = false;
 };
 
-} // namespace sph::geometry
+} // namespace sph::modules

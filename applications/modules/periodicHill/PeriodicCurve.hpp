@@ -15,7 +15,7 @@
 #include <functional>
 #include <vector>
 
-namespace sph::geometry
+namespace sph::modules
 {
 
 struct CurvePoint
@@ -63,4 +63,4 @@ inline std::vector<CurvePoint> evenlySpacedAlong(const std::function<Real(Real)>
     return points;
 }
 
-} // namespace sph::geometry
+} // namespace sph::modules

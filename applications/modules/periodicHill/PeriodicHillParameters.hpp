@@ -40,8 +40,8 @@
 
 #include "sph/boundary/BoundaryParticles.hpp"
 #include "sph/core/Format.hpp"
-#include "sph/geometry/HillProfile.hpp"
-#include "sph/geometry/PeriodicCurve.hpp"
+#include "modules/periodicHill/HillProfile.hpp"
+#include "modules/periodicHill/PeriodicCurve.hpp"
 #include "sph/io/Dictionary.hpp"
 #include "sph/neighbour/Domain.hpp"
 #include "sph/particles/ParticleSet.hpp"
@@ -52,7 +52,7 @@
 #include <optional>
 #include <string>
 
-namespace sph::setups
+namespace sph::modules
 {
 
 struct PeriodicHillParameters
@@ -63,7 +63,7 @@ struct PeriodicHillParameters
     int wallLayers = 0;            // layers behind the interface layer
     bool startFromPoiseuille = true;
     bool staggered = true;         // wall rows staggered by dx/2 (else: on the surface, seed §4.2)
-    geometry::HillProfile hill;
+    HillProfile hill;
 
     static PeriodicHillParameters read(const io::Dictionary& d, Real hOverDx)
     {
@@ -83,7 +83,7 @@ struct PeriodicHillParameters
         if (d.found("initialFlow"))
             p.startFromPoiseuille = d.getWord("initialFlow", {"poiseuille", "rest"}) == "poiseuille";
         const bool flat = d.found("lowerWall") && d.getWord("lowerWall", {"hills", "flat"}) == "flat";
-        p.hill = geometry::HillProfile(p.hillHeight, flat);
+        p.hill = HillProfile(p.hillHeight, flat);
         if (d.found("wallParticles"))
             p.staggered = d.getWord("wallParticles", {"staggered", "surface"}) == "staggered";
         p.wallLayers = static_cast<int>(std::ceil(2.0 * hOverDx - 1e-9));
@@ -93,7 +93,7 @@ struct PeriodicHillParameters
     Real length() const { return hill.length(); }
     Real top() const { return hill.top(); }
     // Flow rate per unit depth through the crest section.
-    Real flowRate() const { return (geometry::HillProfile::topWall - 1.0) * hillHeight * bulkVelocity; }
+    Real flowRate() const { return (HillProfile::topWall - 1.0) * hillHeight * bulkVelocity; }
     int columns() const { return static_cast<int>(std::lround(length() / dx)); }
 
     ParticleSet<2> particles(Real rho0) const
@@ -130,7 +130,7 @@ struct PeriodicHillParameters
             const auto type = layer == 0 && !staggered ? ParticleType::WallInterface : ParticleType::Wall;
             const Real depth = staggered ? (layer + 0.5) * dx : layer * dx;
             const Real mass = rho0 * dx * dx;
-            for (const auto& c : geometry::evenlySpacedAlong(height, slope, L, depth, dx))
+            for (const auto& c : evenlySpacedAlong(height, slope, L, depth, dx))
             {
                 ps.addReal(c.x, Vec<2>::Zero(), rho0, mass, type);
                 ps.wallDistance.push_back(depth);  // depth behind the wall surface
@@ -148,7 +148,7 @@ struct PeriodicHillParameters
     // (the vertical gap times cos(slope): exact for a straight wall, O(d^2 curvature) here).
     std::function<Real(const Vec<2>&)> wallDistance() const
     {
-        const geometry::HillProfile profile = hill;
+        const HillProfile profile = hill;
         const Real H = top();
         return [profile, H](const Vec<2>& x) {
             const Real s = profile.slope(x[0]);
@@ -163,7 +163,7 @@ struct PeriodicHillParameters
 
     boundary::BoundaryParticles<2> walls() const
     {
-        const geometry::HillProfile profile = hill;
+        const HillProfile profile = hill;
         boundary::BoundaryParticles<2> walls(
             {{1, top(), -1, Vec<2>::Zero()}},
             [profile](const Vec<2>& x) { return x[1] < profile.height(x[0]); });
@@ -172,4 +172,4 @@ struct PeriodicHillParameters
     }
 };
 
-} // namespace sph::setups
+} // namespace sph::modules

@@ -19,7 +19,7 @@
 
 #include "sph/core/Format.hpp"
 #include "sph/functionObjects/SphInterpolation.hpp"
-#include "sph/geometry/HillProfile.hpp"
+#include "modules/periodicHill/HillProfile.hpp"
 #include "sph/io/CsvWriter.hpp"
 
 #include <array>
@@ -28,7 +28,7 @@
 #include <optional>
 #include <vector>
 
-namespace sph::functionObjects
+namespace sph::modules
 {
 
 struct SeparationPoints
@@ -76,7 +76,7 @@ class PeriodicHillSampler
 public:
     static constexpr std::array<Real, 10> stations{0.05, 0.5, 1, 2, 3, 4, 5, 6, 7, 8};
 
-    PeriodicHillSampler(std::filesystem::path caseDir, geometry::HillProfile hill, Real bulkVelocity,
+    PeriodicHillSampler(std::filesystem::path caseDir, HillProfile hill, Real bulkVelocity,
                         Real nu, Real dx, HillSamplingSettings settings)
         : dir_(std::move(caseDir) / "postProcessing" / "sample"), hill_(hill), ub_(bulkVelocity),
           nu_(nu), dx_(dx), s_(settings)
@@ -84,7 +84,7 @@ public:
     }
 
     // Mean u over the crest section x = 0, y from h to 3.035h (trapezoidal rule).
-    Real crestBulkVelocity(const SphInterpolation<2, Kernel>& probe) const
+    Real crestBulkVelocity(const functionObjects::SphInterpolation<2, Kernel>& probe) const
     {
         const Real y0 = hill_.height(0.0), y1 = hill_.top();
         const int n = s_.profilePoints - 1;
@@ -98,7 +98,8 @@ public:
     }
 
     // Write the three files for 'time'; returns the separation points found.
-    SeparationPoints write(const SphInterpolation<2, Kernel>& probe, Real time) const
+    SeparationPoints write(const functionObjects::SphInterpolation<2, Kernel>& probe,
+                           Real time) const
     {
         const auto dir = dir_ / str(time);
         const Real h = hill_.hillHeight();
@@ -144,9 +145,9 @@ public:
 
 private:
     std::filesystem::path dir_;
-    geometry::HillProfile hill_;
+    HillProfile hill_;
     Real ub_, nu_, dx_;
     HillSamplingSettings s_;
 };
 
-} // namespace sph::functionObjects
+} // namespace sph::modules

@@ -19,7 +19,7 @@
 #include <string>
 #include <vector>
 
-namespace sph::control
+namespace sph::modules
 {
 
 struct SteadyStateCriterion
@@ -99,4 +99,4 @@ private:
     std::deque<Sample> samples_;
 };
 
-} // namespace sph::control
+} // namespace sph::modules

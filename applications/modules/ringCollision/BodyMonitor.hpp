@@ -23,7 +23,7 @@
 #include <string>
 #include <vector>
 
-namespace sph::functionObjects
+namespace sph::modules
 {
 
 struct BodyState
@@ -156,4 +156,4 @@ private:
     Real lastGap_ = 0;
 };
 
-} // namespace sph::functionObjects
+} // namespace sph::modules

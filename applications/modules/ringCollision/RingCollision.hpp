@@ -1,8 +1,14 @@
-// runRingCollision<Model>: the whole of ringCollisionSPH once its Model is fixed: read the case,
-// build the two rings, the terms, and run with .vtp/.pvd output (U, p, rho, stress components,
-// von Mises, ringId), postProcessing/solidEnergy.csv every step and postProcessing/bodies.csv
-// (ring centres, velocities, clusters per ring at 1.5 dx, smallest gap) every 10 steps, then
-// log and write postProcessing/ringSummary.csv:
+// modules::RingCollision<Model>: the solver module of ringCollisionSPH. Its stages
+// (setups/SolverModule):
+//   read the case   system/controlDict, system/sphSchemes, constant/solidProperties (rho0 E nu),
+//                   constant/ringProperties (RingsParameters);
+//   setUp           the two rings flying at each other, the terms, the log;
+//   run             the time loop with .vtp/.pvd output (U, p, rho, stress components, von Mises,
+//                   ringId), postProcessing/solidEnergy.csv every step and
+//                   postProcessing/bodies.csv (BodyMonitor: ring centres, velocities, clusters
+//                   per ring at 1.5 dx, smallest gap) every 10 steps;
+//   postProcess     the final state sampled; the summary logged and written to
+//                   postProcessing/ringSummary.csv:
 //   energyDriftBeforeContact   max |E - E0| / E0 while no pair of particles of different rings
 //                              is within 2h (sampled every 10 steps)
 //   energyLoss                 1 - E(end) / E0 (artificial viscosity's dissipation)
@@ -12,60 +18,68 @@
 //   contactStart, contactEnd   first and last sampled time the rings interact (gap < 2h)
 //   finalUx0, finalUx1         ring velocities at the end (rebound: signs reversed)
 //   finalGap                   smallest distance between the rings at the end (capped at 2h)
-//
-// Case files: system/controlDict, system/sphSchemes, constant/solidProperties (rho0 E nu),
-// constant/ringProperties (RingsParameters).
 #pragma once
 
-#include "sph/functionObjects/BodyMonitor.hpp"
-#include "sph/scene/Application.hpp"
+#include "modules/ringCollision/BodyMonitor.hpp"
+#include "modules/ringCollision/RingsParameters.hpp"
+#include "sph/io/ArgList.hpp"
+#include "sph/io/CaseFiles.hpp"
+#include "sph/io/VtpWriter.hpp"
 #include "sph/scene/SolidScene.hpp"
-#include "sph/setups/Rings.hpp"
+#include "sph/setups/SceneSetUp.hpp"
 #include "sph/setups/SolidRunSettings.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
 
-namespace sph::setups
+namespace sph::modules
 {
 
 template <class Model>
-int runRingCollision(int argc, char** argv, const std::string& program,
-                     const std::string& description)
+class RingCollision
 {
-    return runApplication(argc, argv, program, description, [&](const io::ArgList& args) {
-        io::CaseFiles files(args.caseDir());
-        const auto settings = SolidRunSettings::read<Model>(files, program, &args);
-        const auto& mat = settings.material;
-        const auto rings = RingsParameters::read(files.dict("constant/ringProperties"));
-        const Real dx = rings.dx, h = settings.hOverDx * dx;
-        const Real speed = rings.machNumber * mat.c0();
-        const typename Model::Kernel kernel(h);
+public:
+    RingCollision(io::CaseFiles& files, const std::string& program, const io::ArgList& args)
+        : files_(files), settings_(setups::SolidRunSettings::read<Model>(files, program, &args)),
+          rings_(RingsParameters::read(files.dict("constant/ringProperties")))
+    {
+        dx_ = rings_.dx;
+        h_ = settings_.hOverDx * dx_;
+        speed_ = rings_.machNumber * settings_.material.c0();
+    }
 
+    void setUp()
+    {
+        const auto& mat = settings_.material;
+        const typename Model::Kernel kernel(h_);
         std::vector<int> body;
-        auto particles = rings.particles(mat.rho0, speed, body);
-        SolidScene<Model> scene(std::move(particles), std::move(body), rings.domain(), kernel,
-                                mat.eos(), Model::Terms::fromCase(settings.termContext(dx, kernel)),
-                                typename Model::Boundary());
+        auto particles = rings_.particles(mat.rho0, speed_, body);
+        scene_.emplace(std::move(particles), std::move(body), rings_.domain(), kernel, mat.eos(),
+                       Model::Terms::fromCase(settings_.termContext(dx_, kernel)),
+                       typename Model::Boundary());
+        auto& scene = *scene_;
         scene.sortByCell();
-        const auto limits = settings.limits(h, scene.terms());
+        limits_ = settings_.limits(h_, scene.terms());
         const std::size_t n = scene.particles().realCount();
-        Real ringMass = 0;
-        for (std::size_t i = 0; i < n; ++i) ringMass += scene.body()[i] == 0 ? scene.particles().m[i] : 0;
+        for (std::size_t i = 0; i < n; ++i)
+            ringMass_ += scene.body()[i] == 0 ? scene.particles().m[i] : 0;
+        contact_ = kernel.support();
 
-        std::printf("Model   : kernel %s, terms (%s), walls %s, integrator %s\n",
-                    Model::Kernel::name, Model::Terms::names().c_str(), Model::Boundary::name,
-                    Model::Integrator::name);
+        setups::logModel<Model>();
         std::printf("Rings   : inner radius %g, outer %g m, gap %g m, dx %g m (%d layers), "
                     "h = %g dx; %zu particles, ring mass %g kg\n",
-                    rings.innerRadius, rings.outerRadius, rings.gap, dx, rings.layers,
-                    settings.hOverDx, n, ringMass);
+                    rings_.innerRadius, rings_.outerRadius, rings_.gap, dx_, rings_.layers,
+                    settings_.hOverDx, n, ringMass_);
         std::printf("Material: rho0 %g, E %g, nu %g: K %g, mu %g, c0 %g m/s, longitudinal %g m/s\n",
                     mat.rho0, mat.E, mat.nu, mat.bulkModulus(), mat.shearModulus(), mat.c0(),
                     mat.longitudinalSpeed());
-        std::printf("Flight  : each ring at %g m/s (%g c0) towards the other\n", speed,
-                    rings.machNumber);
+        std::printf("Flight  : each ring at %g m/s (%g c0) towards the other\n", speed_,
+                    rings_.machNumber);
         const auto& terms = scene.terms();
         if constexpr (Model::Terms::template has<terms::SolidArtificialStress>())
         {
@@ -74,74 +88,66 @@ int runRingCollision(int argc, char** argv, const std::string& program,
                         as.xi(), as.n());
         }
         std::printf("deltaT  : acoustic %g s, artificial viscosity %g s; safety factor %g\n",
-                    limits.acoustic(speed), limits.artificialViscosity(speed),
-                    settings.control.safetyFactor);
+                    limits_.acoustic(speed_), limits_.artificialViscosity(speed_),
+                    settings_.control.safetyFactor);
+    }
 
-        const Real contact = kernel.support();
-        // The summary's running figures and the time of the last bodies.csv row go into every
-        // checkpoint, so that a restarted run sums up the whole run. On a restart bodies.csv
-        // continues after its last regular row (an interrupted run's final sample is dropped).
-        Real E0 = 0, drift = 0, momentumErr = 0, angularErr = 0, Eend = 0;
-        Real contactStart = -1, contactEnd = -1;  // contactStart >= 0: contact seen
-        Real maxClusters[2] = {0, 0}, minLargest[2] = {1, 1}, lastSample = -1;
-        const auto running = [&] {
-            return std::vector<Real*>{&E0, &drift, &momentumErr, &angularErr, &Eend,
-                                      &contactStart, &contactEnd, &maxClusters[0], &maxClusters[1],
-                                      &minLargest[0], &minLargest[1], &lastSample};
-        };
-        functionObjects::BodyMonitor bodies(
-            files.dir(), 2, 1.5 * dx, contact,
-            settings.start ? settings.startState().get("ringMonitor", running().size()).back() : -1.0);
-        std::vector<functionObjects::BodyState> last;
-        const auto worst = [&] {
-            for (int b = 0; b < 2; ++b)
-            {
-                maxClusters[b] = std::max(maxClusters[b], Real(last[b].clusters));
-                minLargest[b] = std::min(minLargest[b], last[b].largestShare);
-            }
-        };
-        const Real p0 = ringMass * speed, L0 = p0 * rings.outerRadius;
+    void run()
+    {
+        auto& scene = *scene_;
+        // On a restart bodies.csv continues after its last regular row (an interrupted run's
+        // final sample is dropped).
+        bodies_.emplace(files_.dir(), 2, 1.5 * dx_, contact_,
+                        settings_.start
+                            ? settings_.startState().get("ringMonitor", running().size()).back()
+                            : -1.0);
+        const Real p0 = ringMass_ * speed_, L0 = p0 * rings_.outerRadius;
         auto monitor = [&](Real t, long step, const functionObjects::SolidEnergy& e) {
-            if (step == 0) E0 = e.total();
-            Eend = e.total();
-            momentumErr = std::max(momentumErr, e.momentum.norm() / p0);
-            angularErr = std::max(angularErr, std::abs(e.angularMomentum) / L0);
+            if (step == 0) E0_ = e.total();
+            Eend_ = e.total();
+            momentumErr_ = std::max(momentumErr_, e.momentum.norm() / p0);
+            angularErr_ = std::max(angularErr_, std::abs(e.angularMomentum) / L0);
             if (step % 10 != 0) return;
-            last = bodies.write(scene.particles(), scene.body(), t);
-            lastSample = t;
-            if (bodies.lastGap() < contact)
+            last_ = bodies_->write(scene.particles(), scene.body(), t);
+            lastSample_ = t;
+            if (bodies_->lastGap() < contact_)
             {
-                if (contactStart < 0) contactStart = t;
-                contactEnd = t;
+                if (contactStart_ < 0) contactStart_ = t;
+                contactEnd_ = t;
             }
-            if (contactStart < 0) drift = std::max(drift, std::abs(e.total() - E0) / E0);
+            if (contactStart_ < 0) drift_ = std::max(drift_, std::abs(e.total() - E0_) / E0_);
             worst();
         };
-        runSolidScene<Model>(
-            scene, settings, files, limits, "ringId", monitor, {},
+        setups::runSolidScene<Model>(
+            scene, settings_, files_, limits_, "ringId", monitor, {},
             [&] { return io::StateMap{{"ringMonitor", io::packScalars(running())}}; },
             [&](const io::CheckpointState& c) { c.unpackScalars("ringMonitor", running()); });
+    }
+
+    void postProcess()
+    {
+        const auto& scene = *scene_;
         // The final state is always sampled (a row unless the last step was).
-        const Real tEnd = settings.control.endTime;
-        last = lastSample < tEnd ? bodies.write(scene.particles(), scene.body(), tEnd)
-                                 : bodies.measure(scene.particles(), scene.body());
+        const Real tEnd = settings_.control.endTime;
+        last_ = lastSample_ < tEnd ? bodies_->write(scene.particles(), scene.body(), tEnd)
+                                   : bodies_->measure(scene.particles(), scene.body());
         worst();
         const std::vector<std::pair<const char*, double>> figures{
-            {"energyDriftBeforeContact", drift},
-            {"energyLoss", 1.0 - Eend / E0},
-            {"momentumError", momentumErr},
-            {"angularMomentumError", angularErr},
-            {"maxClusters0", maxClusters[0]},
-            {"maxClusters1", maxClusters[1]},
-            {"minLargest0", minLargest[0]},
-            {"minLargest1", minLargest[1]},
-            {"contactStart", contactStart},
-            {"contactEnd", contactEnd},
-            {"finalUx0", last[0].velocity[0]},
-            {"finalUx1", last[1].velocity[0]},
-            {"finalGap", bodies.lastGap()},
-            {"initialSpeed", speed},
-            {"kernelSupport", contact}};
+            {"energyDriftBeforeContact", drift_},
+            {"energyLoss", 1.0 - Eend_ / E0_},
+            {"momentumError", momentumErr_},
+            {"angularMomentumError", angularErr_},
+            {"maxClusters0", maxClusters_[0]},
+            {"maxClusters1", maxClusters_[1]},
+            {"minLargest0", minLargest_[0]},
+            {"minLargest1", minLargest_[1]},
+            {"contactStart", contactStart_},
+            {"contactEnd", contactEnd_},
+            {"finalUx0", last_[0].velocity[0]},
+            {"finalUx1", last_[1].velocity[0]},
+            {"finalGap", bodies_->lastGap()},
+            {"initialSpeed", speed_},
+            {"kernelSupport", contact_}};
         std::printf("\nRing collision summary (postProcessing/ringSummary.csv):\n");
         for (const auto& [name, value] : figures) std::printf("    %-26s %.6g\n", name, value);
         // quantity,value lines (CsvWriter writes numbers only).
@@ -152,8 +158,45 @@ int runRingCollision(int argc, char** argv, const std::string& program,
             std::snprintf(line, sizeof line, "%s,%.9g\n", name, value);
             text += line;
         }
-        io::VtpWriter::writeFileAtomically(files.dir() / "postProcessing" / "ringSummary.csv", text);
-    });
-}
+        io::VtpWriter::writeFileAtomically(files_.dir() / "postProcessing" / "ringSummary.csv",
+                                           text);
+    }
 
-} // namespace sph::setups
+private:
+    // The summary's running figures and the time of the last bodies.csv row go into every
+    // checkpoint, so that a restarted run sums up the whole run.
+    std::vector<Real*> running()
+    {
+        return {&E0_, &drift_, &momentumErr_, &angularErr_, &Eend_, &contactStart_, &contactEnd_,
+                &maxClusters_[0], &maxClusters_[1], &minLargest_[0], &minLargest_[1],
+                &lastSample_};
+    }
+
+    // The worst integrity of each ring so far, from the last bodies.csv sample.
+    void worst()
+    {
+        for (int b = 0; b < 2; ++b)
+        {
+            maxClusters_[b] = std::max(maxClusters_[b], Real(last_[b].clusters));
+            minLargest_[b] = std::min(minLargest_[b], last_[b].largestShare);
+        }
+    }
+
+    io::CaseFiles& files_;
+    setups::SolidRunSettings settings_;
+    RingsParameters rings_;
+    Real dx_ = 0, h_ = 0;
+    Real speed_ = 0;     // each ring's speed towards the other
+    Real ringMass_ = 0;
+    Real contact_ = 0;   // the kernel support: closer, the rings interact
+    std::optional<SolidScene<Model>> scene_;
+    TimeStepLimits limits_;
+
+    std::optional<BodyMonitor> bodies_;
+    std::vector<BodyState> last_;
+    Real E0_ = 0, drift_ = 0, momentumErr_ = 0, angularErr_ = 0, Eend_ = 0;
+    Real contactStart_ = -1, contactEnd_ = -1;  // contactStart >= 0: contact seen
+    Real maxClusters_[2] = {0, 0}, minLargest_[2] = {1, 1}, lastSample_ = -1;
+};
+
+} // namespace sph::modules

@@ -24,7 +24,7 @@
 #include <cmath>
 #include <vector>
 
-namespace sph::setups
+namespace sph::modules
 {
 
 struct RingsParameters
@@ -52,7 +52,7 @@ struct RingsParameters
             d.fatal("machNumber", "machNumber = " + str(p.machNumber) +
                                       " (ring speed / c0) must be below 1 (the model is "
                                       "weakly compressible; the reference case uses 0.059)");
-        p.layers = wholeMultiple(d, "dx", "(outerRadius - innerRadius)",
+        p.layers = setups::wholeMultiple(d, "dx", "(outerRadius - innerRadius)",
                                  p.outerRadius - p.innerRadius, p.dx);
         if (p.layers < 3)
             d.fatal("dx", "dx = " + str(p.dx) + " leaves " + std::to_string(p.layers) +
@@ -97,4 +97,4 @@ struct RingsParameters
     }
 };
 
-} // namespace sph::setups
+} // namespace sph::modules

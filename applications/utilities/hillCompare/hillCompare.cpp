@@ -12,12 +12,12 @@
 // the driving force 12 nu U_b / (2.035h)^2 against the mean of the last quarter of the run's
 // force history; written to postProcessing/channelCheck.csv.
 // Exit status: 0 all gates pass, 1 a gate fails, 2 bad input.
+#include "modules/periodicHill/PeriodicHillSampler.hpp"
 #include "sph/core/FatalError.hpp"
 #include "sph/core/Format.hpp"
 #include "sph/io/CaseFiles.hpp"
 #include "sph/io/CsvTable.hpp"
 #include "sph/io/CsvWriter.hpp"
-#include "sph/functionObjects/PeriodicHillSampler.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -257,7 +257,7 @@ int main(int argc, char** argv)
                              " on mesh " + mesh);
         // From the near-wall velocity itself, by the sampler's own rule (findSeparation).
         const io::CsvTable wall(sampleDir / "lowerWall.csv");
-        const auto points = functionObjects::findSeparation(wall.column("xh"), averaged(dirs, "lowerWall.csv", "ut"));
+        const auto points = modules::findSeparation(wall.column("xh"), averaged(dirs, "lowerWall.csv", "ut"));
         const double sphSep = points.separation.value_or(NAN), sphRea = points.reattachment.value_or(NAN);
         const double sepErr = std::abs(sphSep - refSep);
         const double reaErr = std::abs(sphRea - refRea) / refRea;

@@ -4,7 +4,7 @@
 // density (and so pressure) by the continuity equation and the equation of state, which is what
 // pushes the fluid back. All have zero velocity (static walls): the viscous term sees a no-slip
 // wall. They take part in every sum as ordinary neighbours; nothing is regenerated per step.
-// The particles themselves are made by the scene's generator (e.g. setups/DamBreak); this class
+// The particles themselves are made by the scene's generator (e.g. modules/damBreak); this class
 // only knows where the wall surfaces are, to tell when a fluid particle has crossed one: planes,
 // and for curved walls (the periodic hill) a test 'behindCurve' given by the scene.
 //

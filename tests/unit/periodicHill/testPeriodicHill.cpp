@@ -6,15 +6,15 @@
 #define BOOST_TEST_MODULE testPeriodicHill
 #include <boost/test/unit_test.hpp>
 
-#include "sph/control/BulkVelocityController.hpp"
-#include "sph/control/SteadyState.hpp"
-#include "sph/functionObjects/PeriodicHillSampler.hpp"
+#include "modules/periodicHill/BulkVelocityController.hpp"
+#include "modules/periodicHill/HillProfile.hpp"
+#include "modules/periodicHill/PeriodicCurve.hpp"
+#include "modules/periodicHill/PeriodicHillParameters.hpp"
+#include "modules/periodicHill/PeriodicHillSampler.hpp"
+#include "modules/periodicHill/SteadyState.hpp"
 #include "sph/functionObjects/SphInterpolation.hpp"
-#include "sph/geometry/HillProfile.hpp"
-#include "sph/geometry/PeriodicCurve.hpp"
 #include "sph/io/CsvTable.hpp"
 #include "sph/kernels/CubicSpline.hpp"
-#include "sph/setups/PeriodicHill.hpp"
 
 #include <cmath>
 #include <fstream>
@@ -23,7 +23,7 @@ using namespace sph;
 
 BOOST_AUTO_TEST_CASE(hill_profile_matches_the_ercoftac_polynomial)
 {
-    const geometry::HillProfile hill(0.028);  // the original's h = 28 mm, in metres
+    const modules::HillProfile hill(0.028);  // the original's h = 28 mm, in metres
     BOOST_TEST(hill.height(0.0) == 0.028, boost::test_tools::tolerance(1e-12));
     BOOST_TEST(hill.height(0.054 + 1e-9) == 0.0);
     BOOST_TEST(hill.height(0.1) == 0.0);
@@ -43,7 +43,7 @@ BOOST_AUTO_TEST_CASE(hill_profile_matches_the_ercoftac_polynomial)
 
 BOOST_AUTO_TEST_CASE(hill_is_continuous_and_its_slope_is_its_derivative)
 {
-    const geometry::HillProfile hill(1.0);
+    const modules::HillProfile hill(1.0);
     // Joints of the pieces (mm / 28): the published fit is continuous there to about 1e-3 mm.
     for (double mm : {9.0, 14.0, 20.0, 30.0, 40.0, 54.0})
     {
@@ -66,13 +66,13 @@ BOOST_AUTO_TEST_CASE(hill_is_continuous_and_its_slope_is_its_derivative)
 
 BOOST_AUTO_TEST_CASE(boundary_layers_are_evenly_spaced_parallel_curves)
 {
-    const geometry::HillProfile hill(1.0);
+    const modules::HillProfile hill(1.0);
     const auto f = [&](double x) { return hill.height(x); };
     const auto df = [&](double x) { return hill.slope(x); };
     const double dx = 0.05;
     for (int layer = 0; layer <= 3; ++layer)
     {
-        const auto pts = geometry::evenlySpacedAlong(f, df, 9.0, layer * dx, dx);
+        const auto pts = modules::evenlySpacedAlong(f, df, 9.0, layer * dx, dx);
         double minGap = 1e9, maxGap = 0;
         for (std::size_t k = 0; k < pts.size(); ++k)
         {
@@ -100,7 +100,7 @@ BOOST_AUTO_TEST_CASE(setup_mass_fills_the_domain_and_no_particle_starts_behind_a
 {
     io::Dictionary d = io::Dictionary::fromString(
         "hillHeight 1; bulkVelocity 1; Re 100; resolution 10;", "periodicHillProperties");
-    const auto p = setups::PeriodicHillParameters::read(d, 1.3);
+    const auto p = modules::PeriodicHillParameters::read(d, 1.3);
     const auto ps = p.particles(1.0);
     const auto walls = p.walls();
     double fluidMass = 0;
@@ -124,7 +124,7 @@ BOOST_AUTO_TEST_CASE(controller_holds_the_bulk_velocity_without_offset)
     // error obeys e'' + (2/tau + lambda) e' + e/tau^2 = 0, slowest root -0.235/s here: after
     // 100 s the error is below 1e-9.
     const double lambda = 0.3, target = 1.0, tau = 2.0, dt = 1e-3;
-    control::BulkVelocityController c(target, tau, lambda * target / 3);
+    modules::BulkVelocityController c(target, tau, lambda * target / 3);
     double U = 0.8;
     for (int k = 0; k < 100000; ++k)
     {
@@ -137,9 +137,9 @@ BOOST_AUTO_TEST_CASE(controller_holds_the_bulk_velocity_without_offset)
 
 BOOST_AUTO_TEST_CASE(steady_state_fires_on_flat_trends_not_on_noise)
 {
-    control::SteadyStateCriterion crit;
+    modules::SteadyStateCriterion crit;
     crit.window = 1.0;
-    control::SteadyState flat(crit, 1.0), noisy(crit, 1.0), drifting(crit, 1.0), offTarget(crit, 1.0);
+    modules::SteadyState flat(crit, 1.0), noisy(crit, 1.0), drifting(crit, 1.0), offTarget(crit, 1.0);
     std::string a, n, b, o;
     for (int k = 0; k <= 300; ++k)
     {
@@ -192,17 +192,17 @@ BOOST_AUTO_TEST_CASE(separation_and_reattachment_are_the_sign_changes)
         x.push_back(0.05 + 0.1 * k);
         u.push_back(x.back() < 0.5 ? 1.0 : (x.back() < 7.0 ? -(x.back() - 0.5) * (7.0 - x.back()) : 1.0));
     }
-    const auto s = functionObjects::findSeparation(x, u);
+    const auto s = modules::findSeparation(x, u);
     BOOST_REQUIRE(s.separation && s.reattachment);
     BOOST_TEST(*s.separation > 0.45);
     BOOST_TEST(*s.separation <= 0.55);
     BOOST_TEST(*s.reattachment == 7.0, boost::test_tools::tolerance(0.01));
-    const auto none = functionObjects::findSeparation(x, std::vector<double>(90, 1.0));
+    const auto none = modules::findSeparation(x, std::vector<double>(90, 1.0));
     BOOST_TEST(!none.separation);
     // Noise inside the bubble (a brief positive blip at x = 4) does not end it there.
     auto noisy = u;
     noisy[39] = 0.01;
-    const auto n = functionObjects::findSeparation(x, noisy);
+    const auto n = modules::findSeparation(x, noisy);
     BOOST_REQUIRE(n.reattachment);
     BOOST_TEST(*n.reattachment == 7.0, boost::test_tools::tolerance(0.01));
 }

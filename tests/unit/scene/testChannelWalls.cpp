@@ -1,11 +1,13 @@
-// The channels' two wall treatments (setups/ChannelFlow, boundary/WallChoice): the program picks
-// the scene compiled for the case's wallModel; the boundary-particle walls are staggered rows
-// that continue the lattice through each plate, with the distances 'noSlip extrapolated' needs;
+// The channels' two wall treatments (modules/channelFlow/ChannelParameters, boundary/WallChoice):
+// the program picks the scene compiled for the case's wallModel; the boundary-particle walls are
+// staggered rows that continue the lattice through each plate, with the distances 'noSlip
+// extrapolated' needs;
 // the sliding plate's rows move at its velocity under both integrators while the fixed plate's
 // stay bit for bit where they are; fluid at rest between those walls stays at rest.
 #define BOOST_TEST_MODULE testChannelWalls
 #include <boost/test/unit_test.hpp>
 
+#include "modules/channelFlow/ChannelParameters.hpp"
 #include "sph/boundary/BoundaryParticles.hpp"
 #include "sph/boundary/GhostWalls.hpp"
 #include "sph/boundary/WallChoice.hpp"
@@ -14,7 +16,6 @@
 #include "sph/integrators/PredictorCorrector.hpp"
 #include "sph/kernels/CubicSpline.hpp"
 #include "sph/scene/FluidScene.hpp"
-#include "sph/setups/ChannelFlow.hpp"
 #include "sph/terms/ContinuityEquation.hpp"
 #include "sph/terms/MorrisViscosity.hpp"
 #include "sph/terms/PressureGradient.hpp"
@@ -42,9 +43,9 @@ using WallModel = boundary::WithWalls<ChannelTestModel, boundary::BoundaryPartic
 
 constexpr double rho0 = 1000, nu = 1e-6, c0 = 0.01;
 
-setups::ChannelParameters couetteChannel()
+modules::ChannelParameters couetteChannel()
 {
-    setups::ChannelParameters c;
+    modules::ChannelParameters c;
     c.width = 2e-3;
     c.length = 1e-3;
     c.dx = 1e-4;
@@ -54,7 +55,7 @@ setups::ChannelParameters couetteChannel()
     return c;
 }
 
-FluidScene<WallModel> sceneBetweenBoundaryParticles(const setups::ChannelParameters& c)
+FluidScene<WallModel> sceneBetweenBoundaryParticles(const modules::ChannelParameters& c)
 {
     const double h = 1.3 * c.dx;
     auto ps = c.particles(rho0);

@@ -1,0 +1,60 @@
+// runModule<Module>: the main() of every application. An application is a Model (the physics it
+// is compiled with) and a solver module of applications/modules/<scene>/ (what the scene does),
+// a class whose stages read in order, as an OpenFOAM solver module's do:
+//   Module(files, program, args, ...)  read and check the case: every dictionary, before any
+//                                      output is touched;
+//   setUp()                            build the particles, walls and terms; log the set-up;
+//   run()                              the time loop with its monitors;
+//   postProcess()                      what is measured once the run has ended (a summary, a
+//                                      final sample).
+// The frame around them (command line, banner, a FatalError's message and exit status 1) is
+// runApplication's.
+#pragma once
+
+#include "sph/io/ArgList.hpp"
+#include "sph/io/CaseFiles.hpp"
+#include "sph/scene/Application.hpp"
+
+#include <string>
+#include <type_traits>
+#include <utility>
+
+namespace sph::setups
+{
+
+namespace detail
+{
+template <class M, class = void>
+struct HasSetUp : std::false_type {};
+template <class M>
+struct HasSetUp<M, std::void_t<decltype(std::declval<M&>().setUp())>> : std::true_type {};
+template <class M, class = void>
+struct HasRun : std::false_type {};
+template <class M>
+struct HasRun<M, std::void_t<decltype(std::declval<M&>().run())>> : std::true_type {};
+template <class M, class = void>
+struct HasPostProcess : std::false_type {};
+template <class M>
+struct HasPostProcess<M, std::void_t<decltype(std::declval<M&>().postProcess())>>
+    : std::true_type {};
+} // namespace detail
+
+// 'extra': what the application passes on to the module's constructor (e.g. the channel's drive).
+template <class Module, class... Extra>
+int runModule(int argc, char** argv, const std::string& program, const std::string& description,
+              const Extra&... extra)
+{
+    static_assert(detail::HasSetUp<Module>::value, "a solver module needs a stage 'void setUp()'");
+    static_assert(detail::HasRun<Module>::value, "a solver module needs a stage 'void run()'");
+    static_assert(detail::HasPostProcess<Module>::value,
+                  "a solver module needs a stage 'void postProcess()'");
+    return runApplication(argc, argv, program, description, [&](const io::ArgList& args) {
+        io::CaseFiles files(args.caseDir());
+        Module module(files, program, args, extra...);
+        module.setUp();
+        module.run();
+        module.postProcess();
+    });
+}
+
+} // namespace sph::setups
