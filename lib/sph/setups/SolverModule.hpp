@@ -7,8 +7,8 @@
 //   run()                              the time loop with its monitors;
 //   postProcess()                      what is measured once the run has ended (a summary, a
 //                                      final sample).
-// The frame around them (command line, banner, a FatalError's message and exit status 1) is
-// runApplication's.
+// A module without one of the stages does not compile (the call below names it). The frame around
+// them (command line, banner, a FatalError's message and exit status 1) is runApplication's.
 #pragma once
 
 #include "sph/io/ArgList.hpp"
@@ -16,38 +16,15 @@
 #include "sph/scene/Application.hpp"
 
 #include <string>
-#include <type_traits>
-#include <utility>
 
 namespace sph::setups
 {
-
-namespace detail
-{
-template <class M, class = void>
-struct HasSetUp : std::false_type {};
-template <class M>
-struct HasSetUp<M, std::void_t<decltype(std::declval<M&>().setUp())>> : std::true_type {};
-template <class M, class = void>
-struct HasRun : std::false_type {};
-template <class M>
-struct HasRun<M, std::void_t<decltype(std::declval<M&>().run())>> : std::true_type {};
-template <class M, class = void>
-struct HasPostProcess : std::false_type {};
-template <class M>
-struct HasPostProcess<M, std::void_t<decltype(std::declval<M&>().postProcess())>>
-    : std::true_type {};
-} // namespace detail
 
 // 'extra': what the application passes on to the module's constructor (e.g. the channel's drive).
 template <class Module, class... Extra>
 int runModule(int argc, char** argv, const std::string& program, const std::string& description,
               const Extra&... extra)
 {
-    static_assert(detail::HasSetUp<Module>::value, "a solver module needs a stage 'void setUp()'");
-    static_assert(detail::HasRun<Module>::value, "a solver module needs a stage 'void run()'");
-    static_assert(detail::HasPostProcess<Module>::value,
-                  "a solver module needs a stage 'void postProcess()'");
     return runApplication(argc, argv, program, description, [&](const io::ArgList& args) {
         io::CaseFiles files(args.caseDir());
         Module module(files, program, args, extra...);
