@@ -24,7 +24,7 @@
 #include <string>
 #include <vector>
 
-namespace sph::functionObjects
+namespace sph::modules
 {
 
 struct BodyState
@@ -155,4 +155,4 @@ private:
     Real lastGap_ = 0;
 };
 
-} // namespace sph::functionObjects
+} // namespace sph::modules
