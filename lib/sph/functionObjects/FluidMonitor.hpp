@@ -1,8 +1,9 @@
-// FluidMonitor: global diagnostics of a fluid run written every step it is called, as
+// FluidMonitor: global diagnostics of a fluid run, every step by default, as
 // <case>/postProcessing/fluidMonitor.csv: time, step, dt, total mass, kinetic energy,
 // mean velocity, largest speed, density and pressure range over the real fluid particles.
 #pragma once
 
+#include "sph/functionObjects/FunctionObject.hpp"
 #include "sph/io/CsvWriter.hpp"
 #include "sph/particles/ParticleSet.hpp"
 
@@ -44,24 +45,41 @@ struct FluidSummary
     }
 };
 
-template <int Dim>
-class FluidMonitor
+// The function object 'fluidMonitor' (on by default in every fluid application: an entry
+// 'fluidMonitor { type fluidMonitor; enabled no; }' switches it off, writeControl and
+// writeInterval thin it out). It writes postProcessing/<name>.csv, one file for the whole run:
+// a restart keeps the rows up to the restart time and appends (CsvWriter's resumeAfter).
+template <class View>
+class FluidMonitor : public FunctionObject
 {
 public:
-    // resumeAfter >= 0: a restart at that time (the file's later rows are dropped, see CsvWriter).
-    explicit FluidMonitor(const std::filesystem::path& caseDir, double resumeAfter = -1.0)
-        : csv_(caseDir / "postProcessing" / "fluidMonitor.csv", columns(), resumeAfter)
+    static constexpr int Dim = View::dim;
+
+    static std::vector<std::string> keys() { return {}; }
+
+    FluidMonitor(const FunctionObjectContext& c, const View& scene)
+        : FunctionObject(c), ps_(scene.particles),
+          csv_(c.caseDir / "postProcessing" / (c.name + ".csv"), columns(), c.resumeAfter)
     {
     }
 
-    void write(const ParticleSet<Dim>& ps, Real time, long step, Real dt)
+    std::string summary() const override
     {
-        const auto s = FluidSummary<Dim>::of(ps);
-        std::vector<double> row{time, double(step), dt, s.mass, s.kineticEnergy};
+        return name() + " (fluidMonitor): mass, kinetic energy, velocity, density and pressure "
+                        "range, " + schedule().describe() + " -> " + csv_.path().string();
+    }
+
+protected:
+    void write(const RunState& now) override
+    {
+        const auto s = FluidSummary<Dim>::of(ps_);
+        std::vector<double> row{now.time, double(now.step), now.deltaT, s.mass, s.kineticEnergy};
         for (int a = 0; a < Dim; ++a) row.push_back(s.meanVelocity[a]);
         row.insert(row.end(), {s.maxSpeed, s.rhoMin, s.rhoMax, s.pMin, s.pMax});
         csv_.row(row);
     }
+    // Its rows are the states after each step (the initial state is the .vtp at time 0).
+    bool writesInitialState() const override { return false; }
 
 private:
     static std::vector<std::string> columns()
@@ -73,6 +91,7 @@ private:
         return c;
     }
 
+    const ParticleSet<Dim>& ps_;
     io::CsvWriter csv_;
 };
 

@@ -1,4 +1,4 @@
-// SolidEnergyMonitor: the global balance of an elastic-solid run, one row per call (every step)
+// SolidEnergyMonitor: the global balance of an elastic-solid run, one row per step by default,
 // in <case>/postProcessing/solidEnergy.csv:
 //   kineticEnergy      sum m |v|^2 / 2
 //   volumetricEnergy   sum m c0^2 (ln(rho/rho0) + rho0/rho - 1)   (compression work of eq. 12)
@@ -10,11 +10,13 @@
 // Fixed (clamp) particles count in the energies (their density and stress change) but have v = 0.
 #pragma once
 
+#include "sph/functionObjects/FunctionObject.hpp"
 #include "sph/io/CsvWriter.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <functional>
 #include <limits>
 
 namespace sph::functionObjects
@@ -58,35 +60,48 @@ struct SolidEnergy
     }
 };
 
-class SolidEnergyMonitor
+// The function object 'solidEnergy' (on by default in every solid application: an entry
+// 'solidEnergy { type solidEnergy; enabled no; }' switches it off, writeControl and
+// writeInterval thin it out). It writes postProcessing/<name>.csv, one file for the whole run: a
+// restart keeps the rows up to the restart time and appends (CsvWriter's resumeAfter). The
+// energies come from 'energies' (the run computes them once a step for this file and for the
+// application's own monitors).
+class SolidEnergyMonitor : public FunctionObject
 {
 public:
-    // resumeAfter >= 0: a restart at that time (the file's later rows are dropped, see CsvWriter).
-    SolidEnergyMonitor(const std::filesystem::path& caseDir, Real shearModulus,
-                       double resumeAfter = -1.0)
-        : csv_(caseDir / "postProcessing" / "solidEnergy.csv",
+    static std::vector<std::string> keys() { return {}; }
+
+    SolidEnergyMonitor(const FunctionObjectContext& c, std::function<SolidEnergy()> energies)
+        : FunctionObject(c),
+          csv_(c.caseDir / "postProcessing" / (c.name + ".csv"),
                {"time", "step", "deltaT", "mass", "kineticEnergy", "volumetricEnergy",
                 "shearEnergy", "elasticEnergy", "totalEnergy", "momentumX", "momentumY",
                 "angularMomentum", "maxSpeed", "rhoMin", "rhoMax", "pMin", "pMax",
                 "maxVonMises"},
-               resumeAfter),
-          mu_(shearModulus)
+               c.resumeAfter),
+          energies_(std::move(energies))
     {
     }
 
-    template <class Scene>
-    SolidEnergy write(const Scene& scene, Real time, long step, Real dt)
+    std::string summary() const override
     {
-        const auto e = SolidEnergy::of(scene, mu_);
-        csv_.row({time, double(step), dt, e.mass, e.kinetic, e.volumetric, e.shear, e.elastic(),
-                  e.total(), e.momentum[0], e.momentum[1], e.angularMomentum, e.maxSpeed,
-                  e.rhoMin, e.rhoMax, e.pMin, e.pMax, e.maxVonMises});
-        return e;
+        return name() + " (solidEnergy): kinetic and elastic energy, momentum, ranges, " +
+               schedule().describe() + " -> " + csv_.path().string();
+    }
+
+protected:
+    void write(const RunState& now) override
+    {
+        const SolidEnergy e = energies_();
+        csv_.row({now.time, double(now.step), now.deltaT, e.mass, e.kinetic, e.volumetric,
+                  e.shear, e.elastic(), e.total(), e.momentum[0], e.momentum[1],
+                  e.angularMomentum, e.maxSpeed, e.rhoMin, e.rhoMax, e.pMin, e.pMax,
+                  e.maxVonMises});
     }
 
 private:
     io::CsvWriter csv_;
-    Real mu_;
+    std::function<SolidEnergy()> energies_;
 };
 
 } // namespace sph::functionObjects

@@ -26,14 +26,16 @@ std::string formatValue(double v)
 } // namespace
 
 CsvWriter::CsvWriter(const std::filesystem::path& file, const std::vector<std::string>& columns,
-                     double resumeAfter)
+                     double resumeAfter, const std::vector<std::string>& commentLines)
     : path_(file), columns_(columns.size())
 {
     std::error_code ec;
     std::filesystem::create_directories(file.parent_path(), ec);
     std::string header;
-    for (const auto& c : columns) header += (header.empty() ? "" : ",") + c;
-    header += '\n';
+    for (const auto& c : commentLines) header += "# " + c + '\n';
+    std::string columnLine;
+    for (const auto& c : columns) columnLine += (columnLine.empty() ? "" : ",") + c;
+    header += columnLine + '\n';
 
     bool fresh = true;
     if (resumeAfter >= 0 && std::filesystem::exists(file, ec))
@@ -41,12 +43,15 @@ CsvWriter::CsvWriter(const std::filesystem::path& file, const std::vector<std::s
         // Keep the header and the rows up to the restart time, as they were printed.
         std::ifstream in(file, std::ios::binary);
         std::string line, kept;
-        if (!std::getline(in, line) || line + '\n' != header)
+        for (std::size_t k = 0; k <= commentLines.size(); ++k)
+        {
+            if (!std::getline(in, line)) line.clear();
+            kept += line + '\n';
+        }
+        if (kept != header)
             throw FatalError(file.string(), 1, "",
                              "this monitor file has other columns than the run writes (" +
-                                 header.substr(0, header.size() - 1) +
-                                 "): move it away to restart");
-        kept = header;
+                                 columnLine + "): move it away to restart");
         const double limit = std::strtod(formatValue(resumeAfter).c_str(), nullptr);
         while (std::getline(in, line))
         {

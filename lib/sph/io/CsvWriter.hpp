@@ -8,6 +8,9 @@
 // its rows up to time t (as printed) and the run appends after them; rows of the interrupted run
 // after t are dropped (the trimmed file replaces the old one atomically). A missing file starts
 // afresh; a file with another header is an error.
+//
+// Comment lines ('# ...', e.g. the probe locations of a probes file) may precede the column
+// line; they are part of the header (a restarted file must have the same ones).
 #pragma once
 
 #include <filesystem>
@@ -21,7 +24,7 @@ class CsvWriter
 {
 public:
     CsvWriter(const std::filesystem::path& file, const std::vector<std::string>& columns,
-              double resumeAfter = -1.0);
+              double resumeAfter = -1.0, const std::vector<std::string>& commentLines = {});
     ~CsvWriter();
     CsvWriter(const CsvWriter&) = delete;
     CsvWriter& operator=(const CsvWriter&) = delete;

@@ -12,7 +12,7 @@ RunControl RunControl::read(const Dictionary& d, const std::string& programName)
     d.allowKeys({"application", "startFrom", "startTime", "stopAt", "endTime", "adjustTimeStep",
                  "safetyFactor", "deltaT", "maxDeltaT", "writeControl", "writeInterval",
                  "logInterval", "writeFormat", "writePrecision", "timePrecision", "minDeltaT",
-                 "checkpointControl", "checkpointInterval"});
+                 "checkpointControl", "checkpointInterval", "functions"});
     RunControl rc;
     rc.application = d.get<std::string>("application");
     if (rc.application != programName)
@@ -92,6 +92,15 @@ RunControl RunControl::read(const Dictionary& d, const std::string& programName)
     }
     else if (d.found("checkpointControl"))
         d.fatal("checkpointControl", "checkpointControl is given but checkpointInterval is not");
+    // The entries are checked where the run builds them (functionObjects/FunctionObjectTable):
+    // the valid types depend on the application.
+    if (d.found("functions"))
+    {
+        if (!d.isDict("functions"))
+            d.fatal("functions", "'functions' must be a dictionary of function objects: "
+                                 "functions { probe1 { type probes; ... } }");
+        rc.functions = std::make_shared<const Dictionary>(d.subDict("functions"));
+    }
     return rc;
 }
 

@@ -19,12 +19,15 @@
 //                                 //   failure); also one at the end of the run
 //   startFrom       startTime;    // startTime: from t = 0; latestTime: from the newest
 //                                 //   checkpoints/checkpoint_*.h5 if there is one, else from 0
+//   functions       { ... }       // function objects run beside the time loop (probes,
+//                                 //   fieldMinMax, the monitors): functionObjects/FunctionObject.hpp
 // Command line: -restart is 'startFrom latestTime' that insists on a checkpoint;
 // -restartFrom FILE continues from that checkpoint file.
 #pragma once
 
 #include "sph/io/Dictionary.hpp"
 
+#include <memory>
 #include <string>
 
 namespace sph::io
@@ -68,6 +71,8 @@ struct RunControl
     bool restartRequired = false;  // -restart: a checkpoint must exist
     std::string restartFile;        // -restartFrom FILE
     std::string fileName;           // the controlDict read (for messages)
+    // The 'functions' sub-dictionary, null without one.
+    std::shared_ptr<const Dictionary> functions;
 
     static RunControl read(const Dictionary& controlDict, const std::string& programName);
 };

@@ -7,6 +7,7 @@
 #pragma once
 
 #include "sph/functionObjects/FluidMonitor.hpp"
+#include "sph/functionObjects/FunctionObjectTypes.hpp"
 #include "sph/io/VtpWriter.hpp"
 #include "sph/scene/TimeLoop.hpp"
 #include "sph/setups/FluidProperties.hpp"
@@ -87,12 +88,13 @@ void logTransportVelocity(const Scene& scene, const FluidProperties& fluid)
 }
 
 // Run a built fluid scene to endTime as every fluid application does: .vtp/.pvd output, the
-// fluid monitor every step, the blow-up guard, re-sorting by cell every reorderInterval steps,
-// checkpoints and the restart from settings.start; 'extraMonitor' (may be empty) is called after
-// each step with the time, 'stopRequested' after it (a non-empty reason ends the run early, e.g.
-// at steady state), 'afterWrite' after each .vtp is written, with its time; 'saveState' and
-// 'restoreState' put the scene's own state (a controller, ...) into every checkpoint and take it
-// back on a restart (TimeLoop's hooks of the same names).
+// function objects of system/controlDict's 'functions' (the fluid monitor, on by default, probes,
+// fieldMinMax: functionObjects/FunctionObjectTable.hpp), the blow-up guard, re-sorting by cell
+// every reorderInterval steps, checkpoints and the restart from settings.start; 'extraMonitor'
+// (may be empty) is called after each step with the time, 'stopRequested' after it (a non-empty
+// reason ends the run early, e.g. at steady state), 'afterWrite' after each .vtp is written, with
+// its time; 'saveState' and 'restoreState' put the scene's own state (a controller, ...) into
+// every checkpoint and take it back on a restart (TimeLoop's hooks of the same names).
 template <class Model, class Scene>
 void runFluidScene(Scene& scene, const FluidRunSettings& settings, io::CaseFiles& files,
                    const TimeStepLimits& limits, const std::function<void(Real)>& extraMonitor,
@@ -101,8 +103,14 @@ void runFluidScene(Scene& scene, const FluidRunSettings& settings, io::CaseFiles
                    const std::function<io::StateMap()>& saveState = {},
                    const std::function<void(const io::CheckpointState&)>& restoreState = {})
 {
+    const auto view = functionObjects::sceneView(scene);
+    using View = std::decay_t<decltype(view)>;
+    auto table = functionObjects::genericFunctionObjects<View>();
+    table.template add<functionObjects::FluidMonitor<View>>("fluidMonitor");
+    table.addDefault("fluidMonitor", "fluidMonitor");
+    auto functions = table.create(settings.control.functions.get(), view, files.dir(),
+                                  settings.resumeAfter(), &std::cout);
     io::VtpWriter writer(files.dir(), files.name());
-    functionObjects::FluidMonitor<2> monitor(files.dir(), settings.resumeAfter());
     BlowUpGuard<2> guard(settings.densityBand[0] * settings.fluid.rho0,
                          settings.densityBand[1] * settings.fluid.rho0);
     guard.setDomain(scene.domain());
@@ -115,17 +123,22 @@ void runFluidScene(Scene& scene, const FluidRunSettings& settings, io::CaseFiles
                     settings.timeIntegration.c_str(), loop.integrator().forceEvaluationsPerStep());
     }
     if (settings.start) loop.resumeFrom(*settings.start);
+    else functions.start({0.0, 0, 0.0});
     loop.afterStep = [&](Real t, long step, Real dt) {
-        monitor.write(scene.particles(), t, step, dt);
+        functions.execute({t, step, dt});
         if (extraMonitor) extraMonitor(t);
         if (step % settings.reorderInterval == 0) scene.sortByCell();
     };
     scene.evolveInterfaceDensity(settings.interfaceDensityEvolves);
     loop.stopRequested = stopRequested;
-    loop.afterWrite = afterWrite;
+    loop.afterWrite = [&](Real t) {
+        functions.executeAtWrite({t, loop.step(), loop.lastDeltaT()});
+        if (afterWrite) afterWrite(t);
+    };
     loop.saveState = saveState;
     loop.restoreState = restoreState;
     loop.run();
+    functions.end({loop.time(), loop.step(), loop.lastDeltaT()});
     std::printf("Wrote %zu time(s) to %s.pvd\n", writer.written().size(),
                 (files.dir() / files.name()).string().c_str());
 }

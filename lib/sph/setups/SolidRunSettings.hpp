@@ -4,6 +4,7 @@
 // the solid applications share.
 #pragma once
 
+#include "sph/functionObjects/FunctionObjectTypes.hpp"
 #include "sph/functionObjects/SolidEnergyMonitor.hpp"
 #include "sph/io/VtpWriter.hpp"
 #include "sph/scene/TimeLoop.hpp"
@@ -15,7 +16,9 @@
 #include <cstdio>
 #include <functional>
 #include <iostream>
+#include <memory>
 #include <string>
+#include <type_traits>
 
 namespace sph::setups
 {
@@ -93,11 +96,13 @@ std::vector<io::PointArray> solidArrays(const Scene& scene, const std::string& b
 }
 
 // Run a built solid scene to endTime (or until 'stop' answers a reason): .vtp/.pvd output with
-// the stress arrays, the energy monitor every step, the blow-up guard, re-sorting by cell,
-// checkpoints and the restart from settings.start; 'extraMonitor' (may be empty) is called after
-// each step (and, on a fresh start, for the initial state at step 0) with time, step and the
-// energies. The scene's stress and body labels go into every checkpoint; 'saveState' and
-// 'restoreState' add the application's own (its monitors' running figures).
+// the stress arrays, the function objects of system/controlDict's 'functions' (the energy
+// monitor solidEnergy, on by default, probes, fieldMinMax: functionObjects/FunctionObjectTable.hpp),
+// the blow-up guard, re-sorting by cell, checkpoints and the restart from settings.start;
+// 'extraMonitor' (may be empty) is called after each step (and, on a fresh start, for the
+// initial state at step 0) with time, step and the energies. The scene's stress and body labels
+// go into every checkpoint; 'saveState' and 'restoreState' add the application's own (its
+// monitors' running figures).
 template <class Model, class Scene>
 void runSolidScene(Scene& scene, const SolidRunSettings& settings, io::CaseFiles& files,
                    const TimeStepLimits& limits, const std::string& bodyName,
@@ -106,9 +111,26 @@ void runSolidScene(Scene& scene, const SolidRunSettings& settings, io::CaseFiles
                    const std::function<io::StateMap()>& saveState = {},
                    const std::function<void(const io::CheckpointState&)>& restoreState = {})
 {
+    // The energies of the current step, summed once for the solidEnergy file and extraMonitor.
+    const Real shearModulus = settings.material.shearModulus();
+    long step = 0, energyStep = -1;
+    functionObjects::SolidEnergy energy;
+    const auto energies = [&]() {
+        if (energyStep != step) energy = functionObjects::SolidEnergy::of(scene, shearModulus);
+        energyStep = step;
+        return energy;
+    };
+    const auto view = functionObjects::sceneView(scene);
+    using View = std::decay_t<decltype(view)>;
+    auto table = functionObjects::genericFunctionObjects<View>();
+    table.add("solidEnergy", functionObjects::SolidEnergyMonitor::keys(),
+              [&](const functionObjects::FunctionObjectContext& c, const View&) {
+                  return std::make_unique<functionObjects::SolidEnergyMonitor>(c, energies);
+              });
+    table.addDefault("solidEnergy", "solidEnergy");
+    auto functions = table.create(settings.control.functions.get(), view, files.dir(),
+                                  settings.resumeAfter(), &std::cout);
     io::VtpWriter writer(files.dir(), files.name());
-    functionObjects::SolidEnergyMonitor energy(files.dir(), settings.material.shearModulus(),
-                                               settings.resumeAfter());
     BlowUpGuard<2> guard(settings.densityBand[0] * settings.material.rho0,
                          settings.densityBand[1] * settings.material.rho0);
     TimeLoop<Scene, typename Model::Integrator> loop(scene, settings.control, limits, guard,
@@ -117,15 +139,17 @@ void runSolidScene(Scene& scene, const SolidRunSettings& settings, io::CaseFiles
     else
     {
         // The monitor files of a restarted run hold the initial rows already.
-        const auto e0 = energy.write(scene, 0.0, 0, 0.0);
-        if (extraMonitor) extraMonitor(0.0, 0, e0);
+        functions.start({0.0, 0, 0.0});
+        if (extraMonitor) extraMonitor(0.0, 0, energies());
     }
     loop.extraArrays = [&]() { return solidArrays(scene, bodyName); };
-    loop.afterStep = [&](Real t, long step, Real dt) {
-        const auto e = energy.write(scene, t, step, dt);
-        if (extraMonitor) extraMonitor(t, step, e);
-        if (step % settings.reorderInterval == 0) scene.sortByCell();
+    loop.afterStep = [&](Real t, long s, Real dt) {
+        step = s;
+        functions.execute({t, s, dt});
+        if (extraMonitor) extraMonitor(t, s, energies());
+        if (s % settings.reorderInterval == 0) scene.sortByCell();
     };
+    loop.afterWrite = [&](Real t) { functions.executeAtWrite({t, loop.step(), loop.lastDeltaT()}); };
     if (stop) loop.stopRequested = stop;
     loop.saveState = [&] {
         auto state = scene.saveState();
@@ -137,6 +161,7 @@ void runSolidScene(Scene& scene, const SolidRunSettings& settings, io::CaseFiles
         if (restoreState) restoreState(c);
     };
     loop.run();
+    functions.end({loop.time(), loop.step(), loop.lastDeltaT()});
     std::printf("Wrote %zu time(s) to %s.pvd\n", writer.written().size(),
                 (files.dir() / files.name()).string().c_str());
 }
