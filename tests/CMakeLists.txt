@@ -118,6 +118,14 @@ add_test(NAME outputIntegrity
                  ${PROJECT_SOURCE_DIR}/tutorials ${SPH_TEST_WORK}/outputIntegrity)
 set_tests_properties(outputIntegrity PROPERTIES LABELS regression TIMEOUT 300)
 
+# Function objects end to end: probes at mid-channel of the Couette tutorial against the
+# analytic start-up, fieldMinMax, the thinned fluid monitor, a restart into a new time folder;
+# the solid run tail (oscillating plate) with probes, fieldMinMax and solidEnergy.
+add_test(NAME functionObjects
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/regression/functionObjects.sh ${CMAKE_BINARY_DIR}/bin
+                 ${PROJECT_SOURCE_DIR}/tutorials ${SPH_TEST_WORK}/functionObjects)
+set_tests_properties(functionObjects PROPERTIES LABELS regression)
+
 # Regression: every bad input gives its clear error and exit code 1. The foreign HDF5 files of
 # its restart cases are written by a small program on the HDF5 C library (tests/writeForeignHdf5).
 add_executable(writeForeignHdf5 regression/writeForeignHdf5.c)

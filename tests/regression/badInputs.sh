@@ -188,6 +188,19 @@ check minDeltaTNegative poiseuille $D "'minDeltaT' must be non-negative" "echo '
 check minDeltaTFixedStep couette $D "only applies with 'adjustTimeStep yes;'" "sed -i 's/^adjustTimeStep .*/adjustTimeStep no;/; /^safetyFactor/d' $D && printf 'deltaT 1e-3;\\nminDeltaT 1e-6;\\n' >> $D"
 check minDeltaTAboveEnd damBreak $D "minDeltaT = 1 is not below endTime" "echo 'minDeltaT 1;' >> $D"
 
+# Function objects (system/controlDict 'functions'): the type, the entry's keys, the probes.
+check functionUnknownType couette $D "Unknown function object type probe. Valid types are: \(fieldMinMax fluidMonitor probes\)" "printf 'functions\\n{\\n    probe1 { type probe; fields (U); }\\n}\\n' >> $D"
+check functionUnknownTypeSolid ringCollision $D "Valid types are: \(fieldMinMax probes solidEnergy\)" "printf 'functions { monitor { type fluidMonitor; } }\\n' >> $D"
+check functionUnknownKey poiseuille $D "unknown keyword 'probeLocation'.*did you mean 'probeLocations'" "printf 'functions { probe1 { type probes; fields (U); probeLocation ((1e-3 5e-4)); } }\\n' >> $D"
+check functionDisabledUnknownKey damBreak $D "unknown keyword 'feilds'" "printf 'functions { minMax { type fieldMinMax; enabled no; feilds (p); } }\\n' >> $D"
+check probeOutsideDomain damBreak $D "probe 1 at \(0.1 2\) is outside the domain" "printf 'functions { probe1 { type probes; fields (p); probeLocations ((0.1 0.05) (0.1 2)); } }\\n' >> $D"
+check probeUnknownField couette $D "unknown field 'T' in 'fields'. Valid: \(p U rho\)" "printf 'functions { probe1 { type probes; fields (p T); probeLocations ((1e-3 2e-3)); } }\\n' >> $D"
+check probeNoLocation oscillatingPlate $D "missing required keyword 'probeLocations'" "printf 'functions { tip { type probes; fields (U); } }\\n' >> $D"
+check functionWriteControl couette $D "Valid: \(timeStep writeTime runTime\)" "printf 'functions { minMax { type fieldMinMax; fields (U); writeControl adjustableRunTime; } }\\n' >> $D"
+check functionsNotDictionary poiseuille $D "'functions' must be a dictionary of function objects" "echo 'functions (probes);' >> $D"
+check functionEntryNotDictionary couette $D "must be a function object's sub-dictionary" "printf 'functions { probes yes; }\\n' >> $D"
+check functionReplacesMonitor damBreak $D "must have 'type fluidMonitor;'" "printf 'functions { fluidMonitor { type fieldMinMax; fields (p); } }\\n' >> $D"
+
 # Checkpoint files: made once per application by a short run (tutorial:endTime, checkpoints at
 # half of it and at the end), then damaged; valid HDF5 files of another program are written by
 # tests/writeForeignHdf5 (built next to the applications' bin/).

@@ -16,8 +16,10 @@ set -u
 bin=$(realpath "$1") tutorials=$(realpath "$2") work=$(realpath -m "$3")
 export OMP_NUM_THREADS=1
 fail=0
-say() { echo "$1"; }
-bad() { echo "FAIL: $1"; fail=1; }
+failed=0  # failures so far in the current section
+bad() { echo "FAIL: $1"; fail=1; failed=1; }
+# ok MESSAGE: the section passed (no failure since the last ok).
+ok() { [ $failed -eq 0 ] && echo "ok   $1"; failed=0; }
 
 # --- Couette: probes against the analytic start-up, fieldMinMax, the monitor, a restart.
 dir=$work/couette
@@ -74,9 +76,9 @@ worst=$(awk -F, -v L=4e-3 -v U0=1.25e-4 -v nu=1e-6 '
     END { if (rows < 20) print "rows=" rows; else printf "%.6f\n", w }' "$U")
 case $worst in
     rows=*) bad "U.csv has too few rows ($worst)" ;;
-    *) awk -v w="$worst" 'BEGIN { exit !(w <= 0.005) }' && say "ok   probe U_x against analytic Couette: largest error $worst U (tolerance 0.005)" ||
-           bad "probe U_x deviates from analytic Couette by $worst U (> 0.005)" ;;
+    *) awk -v w="$worst" 'BEGIN { exit !(w <= 0.005) }' || bad "probe U_x deviates from analytic Couette by $worst U (> 0.005)" ;;
 esac
+ok "probe U_x against the analytic Couette start-up: largest error $worst U (tolerance 0.005)"
 # The last row is the final state (end() writes it): t = 2.
 last=$(tail -1 "$U" | cut -d, -f1)
 [ "$last" = 2 ] || bad "U.csv ends at t = $last, not at endTime 2"
@@ -90,7 +92,7 @@ awk -F, 'NR > 1 && !($5 <= 1.25e-4 * 1.001 && $5 >= 0.5e-4 * (NR > 2)) { exit 1 
 steps=$(awk -F, 'NR > 1 { if ($2 % 10 != 0) odd++ } END { print odd + 0 }' postProcessing/fluidMonitor.csv)
 [ "$(awk -F, 'NR == 2 { print $2 }' postProcessing/fluidMonitor.csv)" = 10 ] && [ "$steps" -le 1 ] ||
     bad "fluidMonitor.csv is not every 10 steps"
-say "ok   couette: probes, fieldMinMax and the thinned monitor written"
+ok "couette: probes, fieldMinMax and the monitor every 10 steps written"
 
 # Restart to 3 s: a new folder 2/, the 0/ files untouched.
 before=$(md5sum postProcessing/midChannel/0/*.csv postProcessing/minMax/0/*.csv)
@@ -103,13 +105,13 @@ if [ -f "$R" ]; then
     first=$(awk -F, '/^[0-9]/ { print $1; exit }' "$R")
     awk -v t="$first" 'BEGIN { exit !(t > 2) }' || bad "the restarted U.csv starts at t = $first, not after 2"
     [ "$(tail -1 "$R" | cut -d, -f1)" = 3 ] || bad "the restarted U.csv does not end at 3"
-    [ "$(head -4 "$R")" = "$(head -4 "$U")" ] || bad "the restarted U.csv has another header"
+    [ "$(head -3 "$R")" = "$(head -3 "$U")" ] || bad "the restarted U.csv has another header"
     [ "$(cut -d, -f1 postProcessing/minMax/2/fieldMinMax.csv | tail -n +2 | tr '\n' ' ')" = "3 " ] ||
         bad "the restarted fieldMinMax.csv rows: $(cut -d, -f1 postProcessing/minMax/2/fieldMinMax.csv | tr '\n' ' ')"
-    say "ok   couette restart: postProcessing/midChannel/2/ and minMax/2/ started, 0/ unchanged"
 else
     bad "no $R after the restart"
 fi
+ok "couette restart: postProcessing/midChannel/2/ and minMax/2/ started, 0/ unchanged"
 
 # --- The solid run tail: oscillating plate, 100 steps.
 dir=$work/oscillatingPlate
@@ -131,6 +133,6 @@ steps=$(awk -F, 'END { print $2 }' postProcessing/solidEnergy.csv)
 awk -F, 'NR > 2 && $2 % 5 != 0 && NR < rows { exit 1 }' rows="$(wc -l < postProcessing/solidEnergy.csv)" postProcessing/solidEnergy.csv ||
     bad "solidEnergy.csv is not every 5 steps"
 [ "$(wc -l < postProcessing/minMax/0/fieldMinMax.csv)" -ge 5 ] || bad "minMax/0/fieldMinMax.csv: too few rows"
-[ "$fail" -eq 0 ] && say "ok   oscillatingPlate: probes, fieldMinMax and solidEnergy every 5 steps written"
+ok "oscillatingPlate: probes, fieldMinMax and solidEnergy every 5 steps written"
 [ "$fail" -eq 0 ] && echo "function objects: all checks passed" || echo "function objects: FAILED"
 exit $fail

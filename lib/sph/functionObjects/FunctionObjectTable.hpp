@@ -24,6 +24,7 @@
 #include <algorithm>
 #include <functional>
 #include <map>
+#include <memory>
 #include <ostream>
 
 namespace sph::functionObjects
@@ -48,7 +49,7 @@ public:
     void add(const std::string& type)
     {
         add(type, T::keys(), [](const FunctionObjectContext& c, const View& v) {
-            return std::unique_ptr<FunctionObject>(new T(c, v));
+            return std::make_unique<T>(c, v);
         });
     }
 
