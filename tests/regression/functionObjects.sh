@@ -3,7 +3,8 @@
 # mid-channel, fieldMinMax, the fluid monitor thinned out) runs to 2 s; the probe's U_x must
 # follow the analytic Couette start-up (lib/sph/analytic/ChannelFlow.hpp, Morris et al. 1997
 # eq. 21) within 0.5% of the plate speed, the files must have their headers and rows, and a
-# restart to 3 s must start postProcessing/<name>/2/ and leave the 0/ files as they were. Then a
+# restart to 3 s must start postProcessing/<name>/2/, leave the 0/ files as they were and give,
+# 0/ and 2/ together, the rows of an uninterrupted run to 3 s byte for byte. Then a
 # copy of tutorials/oscillatingPlate with probes, fieldMinMax and the solid's energy monitor every
 # 5 steps checks the solid run tail.
 # Tolerance: at the tutorial's 40 particles across, the validation's largest error over every
@@ -21,12 +22,13 @@ bad() { echo "FAIL: $1"; fail=1; failed=1; }
 # ok MESSAGE: the section passed (no failure since the last ok).
 ok() { [ $failed -eq 0 ] && echo "ok   $1"; failed=0; }
 
-# --- Couette: probes against the analytic start-up, fieldMinMax, the monitor, a restart.
-dir=$work/couette
-rm -rf "$dir" && mkdir -p "$work" && cp -r "$tutorials/couette" "$dir" && cd "$dir" || exit 2
-rm -rf VTK postProcessing ./*.pvd checkpoints log.*
-sed -i 's/^endTime .*/endTime 2;/; s/^writeInterval .*/writeInterval 1;/' system/controlDict
-cat >> system/controlDict << 'EOF'
+# makeCouette DIR ENDTIME: the tutorial with checkpoints every second and the functions block.
+makeCouette()
+{
+    rm -rf "$1" && mkdir -p "$work" && cp -r "$tutorials/couette" "$1" || exit 2
+    ( cd "$1" && rm -rf VTK postProcessing ./*.pvd checkpoints log.* &&
+      sed -i "s/^endTime .*/endTime $2;/; s/^writeInterval .*/writeInterval 1;/" system/controlDict &&
+      cat >> system/controlDict ) << 'EOF'
 checkpointInterval 1;
 
 functions
@@ -52,6 +54,12 @@ functions
     }
 }
 EOF
+}
+
+# --- Couette: probes against the analytic start-up, fieldMinMax, the monitor, a restart.
+dir=$work/couette
+makeCouette "$dir" 2
+cd "$dir" || exit 2
 "$bin/couetteSPH" > log 2>&1 || { bad "couetteSPH with functions failed"; tail -5 log; exit 1; }
 grep -q "midChannel (probes): 2 point(s), fields U p, every 25 steps" log || bad "the log does not list the probes"
 U=postProcessing/midChannel/0/U.csv
@@ -112,6 +120,20 @@ else
     bad "no $R after the restart"
 fi
 ok "couette restart: postProcessing/midChannel/2/ and minMax/2/ started, 0/ unchanged"
+
+# The restarted run's rows are the uninterrupted run's (0/ then 2/; the row of the first run's
+# end at t = 2 aside, which the uninterrupted run need not have).
+makeCouette "$work/couetteStraight" 3
+( cd "$work/couetteStraight" && "$bin/couetteSPH" > log 2>&1 ) || bad "the uninterrupted couette run failed"
+rows() { grep -h '^[0-9]' "$@" | grep -v '^2,'; }
+for f in midChannel/%/U.csv midChannel/%/p.csv minMax/%/fieldMinMax.csv; do
+    a=$(rows "$work/couetteStraight/postProcessing/${f/\%/0}")
+    b=$(rows "$dir/postProcessing/${f/\%/0}" "$dir/postProcessing/${f/\%/2}")
+    [ -n "$a" ] && [ "$a" = "$b" ] || bad "${f/\%/*}: the restarted rows differ from the uninterrupted run's"
+done
+[ "$(rows "$work/couetteStraight/postProcessing/fluidMonitor.csv")" = "$(rows "$dir/postProcessing/fluidMonitor.csv")" ] ||
+    bad "fluidMonitor.csv: the restarted rows differ from the uninterrupted run's"
+ok "couette restart: the rows of 0/ and 2/ are the uninterrupted run's, byte for byte"
 
 # --- The solid run tail: oscillating plate, 100 steps.
 dir=$work/oscillatingPlate

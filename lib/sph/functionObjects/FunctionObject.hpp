@@ -15,7 +15,8 @@
 //   }
 //
 // The run calls start() on a fresh run (the initial state), execute() after every step,
-// executeAtWrite() after each .vtp is written and end() once the run has finished; the base
+// executeAtWrite() after each .vtp is written (with its number in the run, 0 for the initial
+// state) and end() once the run has finished; the base
 // class decides from writeControl when the type's write() is due. end() writes the final state
 // unless it was just written, so the last row of a file is always the run's last state.
 #pragma once
@@ -166,11 +167,11 @@ public:
         return true;
     }
 
-    // A .vtp was just written: due at every interval-th one (writeTime).
-    bool dueAtWrite()
+    // The .vtp number 'writeIndex' (0: the initial state) was just written: due at every
+    // interval-th one (writeTime). Counted over the whole run, so a restart keeps the pattern.
+    bool dueAtWrite(long writeIndex) const
     {
-        if (control_ != Control::WriteTime) return false;
-        return writes_++ % static_cast<long>(interval_) == 0;
+        return control_ == Control::WriteTime && writeIndex % static_cast<long>(interval_) == 0;
     }
 
     // For the log: "every 10 steps", "every 0.5 s", "every 2 write times".
@@ -189,7 +190,6 @@ private:
     Control control_ = Control::TimeStep;
     double interval_ = 1;
     long nextIndex_ = 1;  // runTime: next due at nextIndex_ * interval_
-    long writes_ = 0;     // writeTime: .vtp writes seen
 };
 
 class FunctionObject
@@ -228,10 +228,10 @@ public:
         ++stepsRun_;
         if (schedule_.dueAfterStep(now)) writeNow(now);
     }
-    // After each .vtp write.
-    void executeAtWrite(const RunState& now)
+    // After each .vtp write, the run's writeIndex-th (0: the initial state).
+    void executeAtWrite(const RunState& now, long writeIndex)
     {
-        if (schedule_.dueAtWrite()) writeNow(now);
+        if (schedule_.dueAtWrite(writeIndex)) writeNow(now);
     }
     // The run has finished: its final state, unless just written (or no step was run).
     void end(const RunState& now)
@@ -274,9 +274,9 @@ public:
     {
         for (auto& f : objects_) f->execute(now);
     }
-    void executeAtWrite(const RunState& now)
+    void executeAtWrite(const RunState& now, long writeIndex)
     {
-        for (auto& f : objects_) f->executeAtWrite(now);
+        for (auto& f : objects_) f->executeAtWrite(now, writeIndex);
     }
     void end(const RunState& now)
     {

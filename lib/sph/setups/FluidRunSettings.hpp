@@ -132,7 +132,8 @@ void runFluidScene(Scene& scene, const FluidRunSettings& settings, io::CaseFiles
     scene.evolveInterfaceDensity(settings.interfaceDensityEvolves);
     loop.stopRequested = stopRequested;
     loop.afterWrite = [&](Real t) {
-        functions.executeAtWrite({t, loop.step(), loop.lastDeltaT()});
+        functions.executeAtWrite({t, loop.step(), loop.lastDeltaT()},
+                                 static_cast<long>(writer.written().size()) - 1);
         if (afterWrite) afterWrite(t);
     };
     loop.saveState = saveState;

@@ -149,7 +149,10 @@ void runSolidScene(Scene& scene, const SolidRunSettings& settings, io::CaseFiles
         if (extraMonitor) extraMonitor(t, s, energies());
         if (s % settings.reorderInterval == 0) scene.sortByCell();
     };
-    loop.afterWrite = [&](Real t) { functions.executeAtWrite({t, loop.step(), loop.lastDeltaT()}); };
+    loop.afterWrite = [&](Real t) {
+        functions.executeAtWrite({t, loop.step(), loop.lastDeltaT()},
+                                 static_cast<long>(writer.written().size()) - 1);
+    };
     if (stop) loop.stopRequested = stop;
     loop.saveState = [&] {
         auto state = scene.saveState();

@@ -242,7 +242,7 @@ BOOST_AUTO_TEST_CASE(write_schedules_count_steps_seconds_and_written_times)
     auto writes = scheduleOf("writeControl writeTime; writeInterval 2;");
     BOOST_TEST(!writes.dueAfterStep({0.1, 1, 0.1}));
     std::vector<bool> at;
-    for (int k = 0; k < 5; ++k) at.push_back(writes.dueAtWrite());
+    for (long k = 0; k < 5; ++k) at.push_back(writes.dueAtWrite(k));
     BOOST_TEST(at == (std::vector<bool>{true, false, true, false, true}), boost::test_tools::per_element());
     // After a restart at t = 0.6 the next runTime write is at 0.75.
     auto resumed = WriteSchedule::read(
