@@ -97,7 +97,8 @@ inline const std::vector<std::string>& particleFieldNames()
 }
 
 // The list 'key' of field names (e.g. fields (p U rho);), each known and listed once.
-inline std::vector<ParticleField> readParticleFields(const io::Dictionary& d, const std::string& key)
+inline std::vector<ParticleField> readParticleFields(const io::Dictionary& d,
+                                                     const std::string& key)
 {
     const auto names = d.get<std::vector<std::string>>(key);
     if (names.empty()) d.fatal(key, "'" + key + "' lists no field; valid: (p U rho)");
@@ -135,19 +136,19 @@ public:
     static WriteSchedule read(const io::Dictionary& d, double startTime)
     {
         WriteSchedule s;
-        const std::string word = d.found("writeControl")
-                                     ? d.getWord("writeControl", {"timeStep", "writeTime", "runTime"})
-                                     : "timeStep";
+        const std::vector<std::string> controls{"timeStep", "writeTime", "runTime"};
+        const std::string word =
+            d.found("writeControl") ? d.getWord("writeControl", controls) : "timeStep";
         s.control_ = word == "writeTime" ? Control::WriteTime
                      : word == "runTime" ? Control::RunTime
                                          : Control::TimeStep;
         if (d.found("writeInterval"))
         {
             s.interval_ = d.getPositive("writeInterval");
+            const std::string counts = s.control_ == Control::TimeStep ? "steps" : "written times";
             if (s.control_ != Control::RunTime && s.interval_ != std::floor(s.interval_))
                 d.fatal("writeInterval", "with 'writeControl " + word + ";' writeInterval counts " +
-                                             (s.control_ == Control::TimeStep ? "steps" : "written times") +
-                                             " and must be a whole number");
+                                             counts + " and must be a whole number");
         }
         // runTime: the next multiple of the interval after the start.
         s.nextIndex_ = static_cast<long>(std::floor(startTime / s.interval_ + 1e-9)) + 1;

@@ -14,7 +14,8 @@ namespace sph::functionObjects
 
 // The view of a scene (fluid or solid) the generic function objects read.
 template <class Scene>
-using SceneViewOf = SceneView<Scene::Dim, std::decay_t<decltype(std::declval<const Scene&>().kernel())>>;
+using SceneViewOf =
+    SceneView<Scene::Dim, std::decay_t<decltype(std::declval<const Scene&>().kernel())>>;
 
 template <class Scene>
 SceneViewOf<Scene> sceneView(const Scene& scene)

@@ -20,7 +20,8 @@
 //   startFrom       startTime;    // startTime: from t = 0; latestTime: from the newest
 //                                 //   checkpoints/checkpoint_*.h5 if there is one, else from 0
 //   functions       { ... }       // function objects run beside the time loop (probes,
-//                                 //   fieldMinMax, the monitors): functionObjects/FunctionObject.hpp
+//                                 //   fieldMinMax, the monitors): see
+//                                 //   functionObjects/FunctionObject.hpp
 // Command line: -restart is 'startFrom latestTime' that insists on a checkpoint;
 // -restartFrom FILE continues from that checkpoint file.
 #pragma once

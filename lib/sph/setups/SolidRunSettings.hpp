@@ -97,7 +97,8 @@ std::vector<io::PointArray> solidArrays(const Scene& scene, const std::string& b
 
 // Run a built solid scene to endTime (or until 'stop' answers a reason): .vtp/.pvd output with
 // the stress arrays, the function objects of system/controlDict's 'functions' (the energy
-// monitor solidEnergy, on by default, probes, fieldMinMax: functionObjects/FunctionObjectTable.hpp),
+// monitor solidEnergy, on by default, probes, fieldMinMax: functionObjects/
+// FunctionObjectTable.hpp),
 // the blow-up guard, re-sorting by cell, checkpoints and the restart from settings.start;
 // 'extraMonitor' (may be empty) is called after each step (and, on a fresh start, for the
 // initial state at step 0) with time, step and the energies. The scene's stress and body labels
