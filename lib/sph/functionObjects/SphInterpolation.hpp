@@ -16,6 +16,7 @@
 #pragma once
 
 #include "sph/neighbour/CellList.hpp"
+#include "sph/neighbour/PairLoop.hpp"
 #include "sph/neighbour/Domain.hpp"
 #include "sph/particles/ParticleSet.hpp"
 
@@ -66,20 +67,19 @@ private:
     }
 
     // The walk over the particles within the kernel support of x: f(j, V_j W(x - x_j)) for each,
-    // in the cell list's order; returns the sum of the weights (the Shepard sum).
+    // in the one pair loop's order (neighbour/PairLoop.hpp); returns the sum of the weights (the Shepard sum).
     template <class F>
     Real forEachWeight(Vec<Dim> x, F&& f) const
     {
         domain_.wrap(x);
         const Real support2 = kernel_.support() * kernel_.support();
         Real shepard = 0;
-        cells_.forEachCandidate(cells_.cellIndex(x), [&](std::size_t j) {
-            const Real r2 = domain_.separation(x, ps_.x[j]).squaredNorm();
-            if (r2 >= support2) return;
-            const Real w = ps_.m[j] / ps_.rho[j] * kernel_.value(std::sqrt(r2));
-            f(j, w);
-            shepard += w;
-        });
+        neighbourhoodOfPoint(cells_, x).forEachInSupport(
+            ps_.x.data(), domain_, x, support2, [&](std::size_t j, const Vec<Dim>&, Real r2) {
+                const Real w = ps_.m[j] / ps_.rho[j] * kernel_.value(std::sqrt(r2));
+                f(j, w);
+                shepard += w;
+            });
         return shepard;
     }
 

@@ -185,16 +185,6 @@ public:
         return n;
     }
 
-    // Call f(j) for every particle j in the cells around particle position cell c.
-    template <class F>
-    void forEachCandidate(std::size_t c, F&& f) const
-    {
-        forEachNeighbourCell(c, [&](std::size_t nc) {
-            for (std::size_t k = cellStart_[nc]; k < cellStart_[nc + 1]; ++k) f(sorted_[k]);
-        });
-    }
-
-
     // The cell holding position p, clamped to the grid (also used for sampling probes).
     std::size_t cellIndex(const Vec<Dim>& p) const
     {

@@ -53,18 +53,33 @@ public:
     SPH_ALWAYS_INLINE void forEachWithin(const Vec<Dim>* x, const Domain<Dim>& domain,
                                          const Vec<Dim>& xi, Real support2, F&& f) const
     {
+        walk<false>(x, domain, xi, support2, f);
+    }
+
+    // The same including r2 = 0: the particles around a point (a probe on a particle counts it).
+    template <class F>
+    SPH_ALWAYS_INLINE void forEachInSupport(const Vec<Dim>* x, const Domain<Dim>& domain,
+                                            const Vec<Dim>& point, Real support2, F&& f) const
+    {
+        walk<true>(x, domain, point, support2, f);
+    }
+
+private:
+    template <bool coincident, class F>
+    SPH_ALWAYS_INLINE void walk(const Vec<Dim>* x, const Domain<Dim>& domain, const Vec<Dim>& xi,
+                                Real support2, F& f) const
+    {
         for (int n = 0; n < nRanges_; ++n)
             for (std::size_t k = ranges_[n].first, end = ranges_[n].second; k < end; ++k)
             {
                 const std::size_t j = sorted_[k];
                 const Vec<Dim> rij = domain.separation(xi, x[j]);
                 const Real r2 = rij.squaredNorm();
-                if (r2 >= support2 || r2 == 0.0) continue;
+                if (r2 >= support2 || (!coincident && r2 == 0.0)) continue;
                 f(j, rij, r2);
             }
     }
 
-private:
     const std::size_t* sorted_;
     std::array<std::pair<std::size_t, std::size_t>, Cells::stencilSize()> ranges_;
     int nRanges_;

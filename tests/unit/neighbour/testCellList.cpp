@@ -4,6 +4,7 @@
 #include <boost/test/unit_test.hpp>
 
 #include "sph/neighbour/CellList.hpp"
+#include "sph/neighbour/PairLoop.hpp"
 
 #include <random>
 #include <set>
@@ -29,11 +30,12 @@ PairSet fromCells(const std::vector<Vec<2>>& x, const Domain<2>& d, double cut, 
     cl.build(x, x.size(), d, cut);
     PairSet s;
     dup = 0;
-    for (std::size_t i = 0; i < x.size(); ++i)
-        cl.forEachCandidate(cl.cellOf(i), [&](std::size_t j) {
-            if (i != j && d.separation(x[i], x[j]).norm() < cut)
-                if (!s.insert({i, j}).second) ++dup;
+    // The one pair loop (neighbour/PairLoop.hpp) over support-sized cells.
+    forEachNeighbourhoodSerial(cl, x.size(), [&](std::size_t i, const auto& near) {
+        near.forEachWithin(x.data(), d, x[i], cut * cut, [&](std::size_t j, const Vec<2>&, double) {
+            if (!s.insert({i, j}).second) ++dup;
         });
+    });
     return s;
 }
 
