@@ -245,3 +245,13 @@ foreach(entry "misspeltPair:declares hook::pair but has no pair"
              COMMAND ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target contract_${case})
     set_tests_properties(contract_${case} PROPERTIES LABELS unit PASS_REGULAR_EXPRESSION "${message}")
 endforeach()
+
+# The README's example application (tests/examples/dragChannelSPH.cpp: a new Model with the
+# example term LinearDrag on the channel-flow module), run end to end against poiseuilleSPH.
+add_executable(dragChannelSPH examples/dragChannelSPH.cpp)
+target_link_libraries(dragChannelSPH PRIVATE sphModules)
+set_target_properties(dragChannelSPH PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+add_test(NAME example_dragChannel
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/examples/dragChannel.sh ${CMAKE_BINARY_DIR}
+                 ${PROJECT_SOURCE_DIR}/tutorials/poiseuille ${SPH_TEST_WORK}/exampleDragChannel)
+set_tests_properties(example_dragChannel PROPERTIES LABELS smoke)
