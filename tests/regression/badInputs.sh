@@ -190,7 +190,7 @@ check minDeltaTAboveEnd damBreak $D "minDeltaT = 1 is not below endTime" "echo '
 
 # Function objects (system/controlDict 'functions'): the type, the entry's keys, the probes.
 check functionUnknownType couette $D "Unknown function object type probe. Valid types are: \(fieldMinMax fluidMonitor probes\)" "printf 'functions\\n{\\n    probe1 { type probe; fields (U); }\\n}\\n' >> $D"
-check functionUnknownTypeSolid ringCollision $D "Valid types are: \(fieldMinMax probes solidEnergy\)" "printf 'functions { monitor { type fluidMonitor; } }\\n' >> $D"
+check functionUnknownTypeSolid ringCollision $D "Valid types are: \(fieldMinMax probes ringBodies solidEnergy\)" "printf 'functions { monitor { type fluidMonitor; } }\\n' >> $D"
 check functionUnknownKey poiseuille $D "unknown keyword 'probeLocation'.*did you mean 'probeLocations'" "printf 'functions { probe1 { type probes; fields (U); probeLocation ((1e-3 5e-4)); } }\\n' >> $D"
 check functionDisabledUnknownKey damBreak $D "unknown keyword 'feilds'" "printf 'functions { minMax { type fieldMinMax; enabled no; feilds (p); } }\\n' >> $D"
 check probeOutsideDomain damBreak $D "probe 1 at \(0.1 2\) is outside the domain" "printf 'functions { probe1 { type probes; fields (p); probeLocations ((0.1 0.05) (0.1 2)); } }\\n' >> $D"
@@ -200,6 +200,12 @@ check functionWriteControl couette $D "Valid: \(timeStep writeTime runTime\)" "p
 check functionsNotDictionary poiseuille $D "'functions' must be a dictionary of function objects" "echo 'functions (probes);' >> $D"
 check functionEntryNotDictionary couette $D "must be a function object's sub-dictionary" "printf 'functions { probes yes; }\\n' >> $D"
 check functionReplacesMonitor damBreak $D "must have 'type fluidMonitor;'" "printf 'functions { fluidMonitor { type fieldMinMax; fields (p); } }\\n' >> $D"
+# An application's own monitors are its types only (each application's list shows its own).
+check functionOtherAppType periodicHill $D "Unknown function object type damBreakFront. Valid types are: \(fieldMinMax fluidMonitor hillSample probes\)" "printf 'functions { front { type damBreakFront; } }\\n' >> $D"
+check functionOtherAppTypeSolid oscillatingPlate $D "Unknown function object type ringBodies. Valid types are: \(fieldMinMax plateTip probes solidEnergy\)" "printf 'functions { bodies { type ringBodies; } }\\n' >> $D"
+check functionReplacesAppMonitor damBreak $D "the entry 'damBreak' replaces the built-in damBreakFront and must have 'type damBreakFront;'" "printf 'functions { damBreak { type fieldMinMax; fields (p); } }\\n' >> $D"
+check appMonitorUnknownKey ringCollision $D "unknown keyword 'fields'" "printf 'functions { bodies { type ringBodies; fields (U); } }\\n' >> $D"
+check hillSampleFractionalInterval periodicHill $D "writeInterval counts written times and must be a whole number" "printf 'functions { sample { type hillSample; writeInterval 1.5; } }\\n' >> $D"
 
 # Checkpoint files: made once per application by a short run (tutorial:endTime, checkpoints at
 # half of it and at the end), then damaged; valid HDF5 files of another program are written by

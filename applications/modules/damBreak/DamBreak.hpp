@@ -5,8 +5,9 @@
 //                   number against the front speed, and p0 = 0 for the free surface;
 //   setUp           the column and the tank's boundary particles, the terms (gravity as the body
 //                   force), the log;
-//   run             the time loop with .vtp/.pvd output, the fluid monitor and the dam-break
-//                   monitor (postProcessing/damBreak.csv);
+//   run             the time loop with .vtp/.pvd output and the function objects: the fluid
+//                   monitor and the dam-break monitor (the type damBreakFront, default entry
+//                   'damBreak': postProcessing/damBreak.csv);
 //   postProcess     nothing more.
 #pragma once
 
@@ -20,6 +21,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <memory>
 #include <optional>
 #include <string>
 
@@ -84,12 +86,20 @@ public:
     void run()
     {
         auto& scene = *scene_;
-        DamBreakMonitor damBreak(files_.dir(), tank_.columnWidth, dx_, g_, settings_.resumeAfter());
-        const auto crossed = [&](const Vec<2>& x) { return scene.boundary().crossed(x); };
-        if (!settings_.start) damBreak.write(scene.particles(), 0.0, crossed);
-        setups::runFluidScene<Model>(scene, settings_, files_, limits_, [&](Real t) {
-            damBreak.write(scene.particles(), t, crossed);
-        });
+        using Table = functionObjects::FunctionObjectTableOf<FluidScene<Model>>;
+        using View = functionObjects::SceneViewOf<FluidScene<Model>>;
+        const auto addMonitors = [&](Table& table) {
+            table.add("damBreakFront", DamBreakMonitor::keys(),
+                      [&](const functionObjects::FunctionObjectContext& c, const View&) {
+                          return std::make_unique<DamBreakMonitor>(
+                              c, scene.particles(),
+                              [&](const Vec<2>& x) { return scene.boundary().crossed(x); },
+                              tank_.columnWidth, dx_, g_);
+                      });
+            table.addDefault("damBreak", "damBreakFront");
+        };
+        setups::runFluidScene<Model>(scene, settings_, files_, limits_, {}, {}, {}, {}, {},
+                                     addMonitors);
     }
 
     void postProcess() {}

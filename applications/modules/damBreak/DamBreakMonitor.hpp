@@ -1,42 +1,61 @@
-// DamBreakMonitor: the dam-break measurements of Martin & Moyce (1952), written every call to
-// <case>/postProcessing/damBreak.csv:
+// DamBreakMonitor: the dam-break measurements of Martin & Moyce (1952), the function object
+// 'damBreakFront' of damBreakSPH (its default entry 'damBreak': every step and the initial
+// state, in <case>/postProcessing/<name>.csv, so damBreak.csv):
 //   front z     leading edge on the floor: the largest x of a fluid particle less than 3 dx
 //               above the floor, plus dx/2 (particle centres sit dx/2 inside the fluid);
 //   column h    residual column height on the left wall: the largest y of a fluid particle less
 //               than 3 dx from the wall, plus dx/2;
 // both dimensional and as Z = z/a, H = h/a, T = t sqrt(2 g / a) (a = column width), and the total
 // mass, kinetic, potential (about y = 0) and total energy, and the number of fluid particles
-// behind a wall (must stay 0).
+// behind a wall (must stay 0). A case's entry may thin it out or switch it off:
+//   functions { damBreak { type damBreakFront; writeInterval 10; } }   // or: enabled no;
 #pragma once
 
+#include "sph/functionObjects/FunctionObject.hpp"
 #include "sph/io/CsvWriter.hpp"
 #include "sph/particles/ParticleSet.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <functional>
 #include <limits>
 
 namespace sph::modules
 {
 
-class DamBreakMonitor
+class DamBreakMonitor : public functionObjects::FunctionObject
 {
 public:
-    // resumeAfter >= 0: a restart at that time (the file's later rows are dropped, see CsvWriter).
-    DamBreakMonitor(const std::filesystem::path& caseDir, Real columnWidth, Real dx, Real g,
-                    double resumeAfter = -1.0)
-        : csv_(caseDir / "postProcessing" / "damBreak.csv",
+    // Whether a position lies behind a wall (the scene's boundary).
+    using CrossedWall = std::function<bool(const Vec<2>&)>;
+
+    static std::vector<std::string> keys() { return {}; }
+
+    // A restart (c.resumeAfter >= 0) keeps the file's rows up to that time (see CsvWriter).
+    DamBreakMonitor(const functionObjects::FunctionObjectContext& c, const ParticleSet<2>& ps,
+                    CrossedWall crossed, Real columnWidth, Real dx, Real g)
+        : FunctionObject(c),
+          csv_(c.caseDir / "postProcessing" / (c.name + ".csv"),
                {"time", "T", "front", "Z", "columnHeight", "H", "mass", "kineticEnergy",
                 "potentialEnergy", "totalEnergy", "particlesBehindWalls"},
-               resumeAfter),
-          a_(columnWidth), dx_(dx), g_(g)
+               c.resumeAfter),
+          ps_(ps), crossed_(std::move(crossed)), a_(columnWidth), dx_(dx), g_(g)
     {
     }
 
-    template <class CrossedWall>
-    void write(const ParticleSet<2>& ps, Real time, CrossedWall&& crossed)
+    std::string summary() const override
     {
+        return name() + " (damBreakFront): front and column height, energies, " +
+               schedule().describe() + " -> " + csv_.path().string();
+    }
+
+protected:
+    void write(const functionObjects::RunState& now) override
+    {
+        const ParticleSet<2>& ps = ps_;
+        const Real time = now.time;
+        const auto& crossed = crossed_;
         Real front = 0, height = 0, mass = 0, ke = 0, pe = 0;
         long behind = 0;
         for (std::size_t i = 0; i < ps.realCount(); ++i)
@@ -57,6 +76,8 @@ public:
 
 private:
     io::CsvWriter csv_;
+    const ParticleSet<2>& ps_;
+    CrossedWall crossed_;
     Real a_, dx_, g_;
 };
 

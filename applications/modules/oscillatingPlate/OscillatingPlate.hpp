@@ -4,12 +4,13 @@
 //                   constant/plateProperties (OscillatingPlateParameters);
 //   setUp           the clamped plate with its first-mode velocity, the terms, the log;
 //   run             the time loop with .vtp/.pvd output (U, p, rho, stress components, von
-//                   Mises), postProcessing/solidEnergy.csv every step and
-//                   postProcessing/plateTip.csv (time, tip displacement and velocity: the mean
-//                   over the particles of the last column, x > L - dx) every step, measuring the
-//                   period: the tip starts at y = 0 moving up; its first downward zero crossing
-//                   is at T/2 and the following upward one at T (linear interpolation between
-//                   steps). The run stops one tenth of a theoretical period after that upward
+//                   Mises), the function objects: postProcessing/solidEnergy.csv every step and
+//                   postProcessing/plateTip.csv (the type plateTip, PlateTipMonitor: time, tip
+//                   displacement and velocity, the mean over the particles of the last column,
+//                   x > L - dx) every step; the period measured from the tip every step
+//                   (whatever plateTip's schedule): the tip starts at y = 0 moving up; its first
+//                   downward zero crossing is at T/2 and the following upward one at T (linear
+//                   interpolation between steps). The run stops one tenth of a theoretical period after that upward
 //                   crossing, or at endTime;
 //   postProcess     the summary logged and written to postProcessing/plateSummary.csv:
 //                   periodTheory, periodSPH (full cycle), periodFromHalf (2 x the first
@@ -19,9 +20,9 @@
 #pragma once
 
 #include "modules/oscillatingPlate/OscillatingPlateParameters.hpp"
+#include "modules/oscillatingPlate/PlateTipMonitor.hpp"
 #include "sph/io/ArgList.hpp"
 #include "sph/io/CaseFiles.hpp"
-#include "sph/io/CsvWriter.hpp"
 #include "sph/io/VtpWriter.hpp"
 #include "sph/scene/SolidScene.hpp"
 #include "sph/setups/SceneSetUp.hpp"
@@ -30,6 +31,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -85,14 +87,27 @@ public:
 
     void run()
     {
-        io::CsvWriter tipCsv(files_.dir() / "postProcessing" / "plateTip.csv",
-                             {"time", "tipDisplacement", "tipVelocity", "tipX"},
-                             settings_.resumeAfter());
+        // The tip, measured once a step for the period and for the plateTip files.
+        long tipStep = -1;
+        Vec<3> tipNow = Vec<3>::Zero();
+        const auto tipAt = [&](long step) {
+            if (step != tipStep) tipNow = tip();
+            tipStep = step;
+            return tipNow;
+        };
+        using Scene = SolidScene<Model>;
+        const auto addMonitors = [&](functionObjects::FunctionObjectTableOf<Scene>& table) {
+            table.add("plateTip", PlateTipMonitor::keys(),
+                      [&](const functionObjects::FunctionObjectContext& c,
+                          const functionObjects::SceneViewOf<Scene>&) {
+                          return std::make_unique<PlateTipMonitor>(c, tipAt);
+                      });
+            table.addDefault("plateTip", "plateTip");
+        };
         auto monitor = [&](Real t, long step, const functionObjects::SolidEnergy& e) {
             if (step == 0) E0_ = e.total();
             Eend_ = e.total();
-            const Vec<3> s = tip();
-            tipCsv.row({t, s[0], s[1], s[2]});
+            const Vec<3> s = tipAt(step);
             amplitude_ = std::max(amplitude_, std::abs(s[0]));
             if (step > 0)
             {
@@ -113,7 +128,8 @@ public:
                 return {};
             },
             [&] { return io::StateMap{{"plateMonitor", io::packScalars(running())}}; },
-            [&](const io::CheckpointState& c) { c.unpackScalars("plateMonitor", running()); });
+            [&](const io::CheckpointState& c) { c.unpackScalars("plateMonitor", running()); },
+            addMonitors);
     }
 
     void postProcess()

@@ -7,9 +7,10 @@
 //                   the Mach number checked;
 //   setUp           the fluid and the curved boundary-particle walls, the terms, the log;
 //   run             the time loop, driving the flow to its bulk velocity with the controlled body
-//                   force, sampling profiles and the lower wall at every write time, stopping at
-//                   steady state (or endTime);
-//   postProcess     the final state sampled, unless the last write time was.
+//                   force, sampling profiles and the lower wall at every write time and the
+//                   final state (the function object hillSample, default entry 'sample'),
+//                   stopping at steady state (or endTime);
+//   postProcess     nothing more.
 // Written: VTK/*.vtp + .pvd, postProcessing/fluidMonitor.csv, postProcessing/bulkVelocity.csv
 // (the force history), postProcessing/sample/<time>/ (PeriodicHillSampler).
 #pragma once
@@ -29,6 +30,7 @@
 #include "sph/terms/BodyForce.hpp"
 
 #include <cstdio>
+#include <memory>
 #include <optional>
 #include <string>
 
@@ -188,25 +190,29 @@ public:
     void run()
     {
         controller_.emplace(hill_.bulkVelocity, run_.controllerTimeScale, force0_);
-        sampler_.emplace(files_.dir(), hill_.hill, hill_.bulkVelocity, settings_.fluid.nu, dx_,
-                         run_.sampling);
+        sampler_.emplace(hill_.hill, hill_.bulkVelocity, settings_.fluid.nu, dx_, run_.sampling);
         history_.emplace(files_.dir() / "postProcessing" / "bulkVelocity.csv",
                          std::vector<std::string>{"time", "step", "force", "bulkVolumeAverage",
                                                   "bulkCrest", "kineticEnergy", "fluidMass",
                                                   "rhoMin", "rhoMax", "particlesBehindWalls"},
                          settings_.resumeAfter());
         if (run_.steady) steady_.emplace(*run_.steady, hill_.bulkVelocity);
+        using Scene = FluidScene<Model>;
+        using View = functionObjects::SceneViewOf<Scene>;
+        const auto addMonitors = [this](functionObjects::FunctionObjectTableOf<Scene>& table) {
+            table.add("hillSample", HillSample<View>::keys(),
+                      [this](const functionObjects::FunctionObjectContext& c, const View& view) {
+                          return std::make_unique<HillSample<View>>(c, view, *sampler_);
+                      });
+            table.addDefault("sample", "hillSample");
+        };
         setups::runFluidScene<Model>(
             *scene_, settings_, files_, limits_, [this](Real t) { afterStep(t); },
-            [this] { return steadyReason_; }, [this](Real t) { sample(t); },
-            [this] { return saveState(); },
-            [this](const io::CheckpointState& c) { restoreState(c); });
+            [this] { return steadyReason_; }, {}, [this] { return saveState(); },
+            [this](const io::CheckpointState& c) { restoreState(c); }, addMonitors);
     }
 
-    void postProcess()
-    {
-        if (previousTime_ != lastSampled_) sample(previousTime_);
-    }
+    void postProcess() {}
 
 private:
     // The controller measures the bulk velocity as the flow-rate-equivalent volume average
@@ -251,26 +257,12 @@ private:
         if (steady_) steadyReason_ = steady_->sample(t, bulk, force, summary.kineticEnergy);
     }
 
-    // The profiles and the lower wall at time t (postProcessing/sample/<t>/).
-    void sample(Real t)
-    {
-        const auto& scene = *scene_;
-        const Probe probe(scene.particles(), scene.domain(), scene.kernel());
-        const auto s = sampler_->write(probe, t);
-        lastSampled_ = t;
-        std::printf("Sampled : time %g: lower-wall separation x/h = %s, reattachment x/h = %s, "
-                    "crest bulk velocity %.5g U_b\n",
-                    t, s.separation ? str(*s.separation).c_str() : "none",
-                    s.reattachment ? str(*s.reattachment).c_str() : "none",
-                    sampler_->crestBulkVelocity(probe) / hill_.bulkVelocity);
-    }
-
     // A checkpoint carries the controller, the steady-state window and this run's counters,
     // so that a restart continues bit for bit.
     io::StateMap saveState() const
     {
         io::StateMap m{{"controller", {controller_->integral(), controller_->force()}},
-                       {"hillCounters", {double(step_), previousTime_, lastSampled_}}};
+                       {"hillCounters", {double(step_), previousTime_}}};
         if (steady_)
         {
             const auto w = steady_->save();
@@ -287,10 +279,9 @@ private:
         const auto& ctl = c.get("controller", 2);
         controller_->restore(ctl[0], ctl[1]);
         scene_->terms().template get<terms::BodyForce<2>>().setForce(Vec<2>(ctl[1], 0.0));
-        const auto& counters = c.get("hillCounters", 3);
+        const auto& counters = c.get("hillCounters", 2);
         step_ = static_cast<long>(counters[0]);
         previousTime_ = counters[1];
-        lastSampled_ = counters[2];
         if (steady_ && c.has("steadyTime"))
             steady_->restore(c.get("steadyTime"), c.get("steadyBulk"), c.get("steadyForce"),
                              c.get("steadyEnergy"));
@@ -313,7 +304,6 @@ private:
     std::optional<SteadyState> steady_;
     std::string steadyReason_;
     long step_ = 0;
-    Real lastSampled_ = -1;
     Real previousTime_ = 0;
 };
 

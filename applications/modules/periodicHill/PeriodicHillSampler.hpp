@@ -1,6 +1,8 @@
 // PeriodicHillSampler: what the periodic-hill literature compares, sampled from the particles by
-// SPH interpolation (SphInterpolation: seed eq. (1) with Shepard normalisation), written as
-// <case>/postProcessing/sample/<time>/
+// SPH interpolation (SphInterpolation: seed eq. (1) with Shepard normalisation), written by the
+// function object 'hillSample' of periodicHillSPH (HillSample below; its default entry 'sample':
+// at every write time and the final state) as <case>/postProcessing/<name>/<time>/, so
+// postProcessing/sample/<time>/:
 //   profiles.csv      xh,yh,u,v: u/U_b and v/U_b on vertical lines at the ten stations x/h =
 //                     0.05 0.5 1 2 3 4 5 6 7 8, 'profilePoints' points uniformly from the lower
 //                     wall to the top wall (the wall points are the no-slip values 0), the same
@@ -15,15 +17,19 @@
 //
 // Usage (constant/periodicHillProperties):
 //   sampling { profilePoints 101; wallStations 360; wallDistance 1; }
+// and, to sample at other times or not at all (system/controlDict):
+//   functions { sample { type hillSample; writeInterval 2; } }   // or: enabled no;
 #pragma once
 
 #include "sph/core/Format.hpp"
+#include "sph/functionObjects/FunctionObject.hpp"
 #include "sph/functionObjects/SphInterpolation.hpp"
 #include "modules/periodicHill/HillProfile.hpp"
 #include "sph/io/CsvWriter.hpp"
 
 #include <array>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <optional>
 #include <vector>
@@ -76,12 +82,12 @@ class PeriodicHillSampler
 public:
     static constexpr std::array<Real, 10> stations{0.05, 0.5, 1, 2, 3, 4, 5, 6, 7, 8};
 
-    PeriodicHillSampler(std::filesystem::path caseDir, HillProfile hill, Real bulkVelocity,
-                        Real nu, Real dx, HillSamplingSettings settings)
-        : dir_(std::move(caseDir) / "postProcessing" / "sample"), hill_(hill), ub_(bulkVelocity),
-          nu_(nu), dx_(dx), s_(settings)
+    PeriodicHillSampler(HillProfile hill, Real bulkVelocity, Real nu, Real dx,
+                        HillSamplingSettings settings)
+        : hill_(hill), ub_(bulkVelocity), nu_(nu), dx_(dx), s_(settings)
     {
     }
+    Real bulkVelocity() const { return ub_; }
 
     // Mean u over the crest section x = 0, y from h to 3.035h (trapezoidal rule).
     Real crestBulkVelocity(const functionObjects::SphInterpolation<2, Kernel>& probe) const
@@ -97,11 +103,10 @@ public:
         return sum / n;
     }
 
-    // Write the three files for 'time'; returns the separation points found.
+    // Write the three files into the folder 'dir'; returns the separation points found.
     SeparationPoints write(const functionObjects::SphInterpolation<2, Kernel>& probe,
-                           Real time) const
+                           const std::filesystem::path& dir) const
     {
-        const auto dir = dir_ / str(time);
         const Real h = hill_.hillHeight();
         {
             io::CsvWriter csv(dir / "profiles.csv", {"xh", "yh", "u", "v"});
@@ -144,10 +149,53 @@ public:
     }
 
 private:
-    std::filesystem::path dir_;
     HillProfile hill_;
     Real ub_, nu_, dx_;
     HillSamplingSettings s_;
+};
+
+// The function object 'hillSample': the sampler's files at every writeInterval-th write time
+// by default (and the final state), in <case>/postProcessing/<name>/<time>/, with a line in the
+// log. Nothing of the run reads them (the steady-state test has its own samples), so a case
+// may sample at other times or switch it off.
+template <class View>
+class HillSample : public functionObjects::FunctionObject
+{
+public:
+    using Sampler = PeriodicHillSampler<typename View::KernelType>;
+
+    static std::vector<std::string> keys() { return {}; }
+
+    HillSample(const functionObjects::FunctionObjectContext& c, const View& scene,
+               const Sampler& sampler)
+        : FunctionObject(c, "writeTime", 1), scene_(scene), sampler_(sampler),
+          dir_(c.caseDir / "postProcessing" / c.name)
+    {
+    }
+
+    std::string summary() const override
+    {
+        return name() + " (hillSample): velocity profiles, lower-wall shear, separation, " +
+               schedule().describe() + " -> " + (dir_ / "<time>").string();
+    }
+
+protected:
+    void write(const functionObjects::RunState& now) override
+    {
+        const functionObjects::SphInterpolation<2, typename View::KernelType> probe(
+            scene_.particles, scene_.domain, scene_.kernel);
+        const auto s = sampler_.write(probe, dir_ / str(now.time));
+        std::printf("Sampled : time %g: lower-wall separation x/h = %s, reattachment x/h = %s, "
+                    "crest bulk velocity %.5g U_b\n",
+                    now.time, s.separation ? str(*s.separation).c_str() : "none",
+                    s.reattachment ? str(*s.reattachment).c_str() : "none",
+                    sampler_.crestBulkVelocity(probe) / sampler_.bulkVelocity());
+    }
+
+private:
+    View scene_;
+    const Sampler& sampler_;
+    std::filesystem::path dir_;
 };
 
 } // namespace sph::modules

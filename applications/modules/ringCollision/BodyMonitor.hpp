@@ -1,5 +1,5 @@
-// BodyMonitor: the motion and integrity of each body of a solid scene (the two rings), one row
-// per call in <case>/postProcessing/bodies.csv:
+// BodyMonitor: the motion and integrity of each body of a solid scene (the two rings), the
+// function object ringBodies (below), one row per write in <case>/postProcessing/bodies.csv:
 //   per body b:  xb, yb          centre of mass
 //                Uxb, Uyb        velocity of the centre of mass
 //                clustersb       connected clusters of the body's particles, two particles being
@@ -12,6 +12,7 @@
 // Clusters by union-find over a cell list of cell size linkDistance (O(N)).
 #pragma once
 
+#include "sph/functionObjects/FunctionObject.hpp"
 #include "sph/io/CsvWriter.hpp"
 #include "sph/neighbour/CellList.hpp"
 #include "sph/neighbour/PairLoop.hpp"
@@ -107,36 +108,85 @@ public:
     }
 };
 
-class BodyMonitor
+// The bodies' state at one step, measured at most once a step (BodySampler) for the module's
+// summary and for every bodies file.
+struct BodySample
+{
+    std::vector<BodyState> bodies;
+    Real minGap = 0;
+};
+
+class BodySampler
 {
 public:
-    // resumeAfter >= 0: a restart after the row of that time (later rows are dropped, see
-    // CsvWriter).
-    BodyMonitor(const std::filesystem::path& caseDir, int nBodies, Real linkDistance,
-                Real contactRange, double resumeAfter = -1.0)
-        : csv_(caseDir / "postProcessing" / "bodies.csv", columns(nBodies), resumeAfter),
-          nBodies_(nBodies), link_(linkDistance), contact_(contactRange)
+    BodySampler(const ParticleSet<2>& ps, const std::vector<int>& body, int nBodies,
+                Real linkDistance, Real contactRange)
+        : ps_(ps), body_(body), nBodies_(nBodies), link_(linkDistance), contact_(contactRange)
+    {
+    }
+    int bodies() const { return nBodies_; }
+
+    // The state after 'step' (measured on the first call for that step).
+    const BodySample& at(long step)
+    {
+        if (step != step_)
+            sample_.bodies =
+                BodyClusters::measure(ps_, body_, nBodies_, link_, contact_, sample_.minGap);
+        step_ = step;
+        return sample_;
+    }
+
+private:
+    const ParticleSet<2>& ps_;
+    const std::vector<int>& body_;
+    int nBodies_;
+    Real link_, contact_;
+    long step_ = -1;
+    BodySample sample_;
+};
+
+// The function object 'ringBodies' of ringCollisionSPH (its default entry 'bodies': every 10
+// steps, the initial and the final state, in <case>/postProcessing/<name>.csv, so bodies.csv).
+// The ring summary samples the bodies every 10 steps whatever this file's schedule, so a case
+// may change it or switch it off:
+//   functions { bodies { type ringBodies; writeInterval 1; } }   // or: enabled no;
+class BodyMonitor : public functionObjects::FunctionObject
+{
+public:
+    static std::vector<std::string> keys() { return {}; }
+
+    // keepRowsUpTo >= 0: a restart after the row of that time (later rows are dropped, see
+    // CsvWriter; the module passes the last scheduled row's time from the checkpoint, so an
+    // interrupted run's final row goes).
+    BodyMonitor(const functionObjects::FunctionObjectContext& c, BodySampler& sampler,
+                double keepRowsUpTo)
+        : FunctionObject(c, "timeStep", 10),
+          csv_(c.caseDir / "postProcessing" / (c.name + ".csv"), columns(sampler.bodies()),
+               keepRowsUpTo),
+          sampler_(sampler)
     {
     }
 
-    // The state of the bodies now (lastGap() follows), without a row.
-    std::vector<BodyState> measure(const ParticleSet<2>& ps, const std::vector<int>& body)
+    std::string summary() const override
     {
-        return BodyClusters::measure(ps, body, nBodies_, link_, contact_, lastGap_);
+        return name() + " (ringBodies): body centres, velocities, clusters, smallest gap, " +
+               schedule().describe() + " -> " + csv_.path().string();
     }
-    // The row of this time; returns the measured state (for the log and for gates).
-    std::vector<BodyState> write(const ParticleSet<2>& ps, const std::vector<int>& body, Real time)
+    // The time of the last row written so far (-1: none), for the checkpoints.
+    double lastRowTime() const { return lastRowTime_; }
+
+protected:
+    void write(const functionObjects::RunState& now) override
     {
-        const auto s = measure(ps, body);
-        std::vector<double> row{time};
-        for (const auto& b : s)
+        const BodySample& s = sampler_.at(now.step);
+        std::vector<double> row{now.time};
+        for (const auto& b : s.bodies)
             row.insert(row.end(), {b.centre[0], b.centre[1], b.velocity[0], b.velocity[1],
                                    double(b.clusters), b.largestShare});
-        row.push_back(lastGap_);
+        row.push_back(s.minGap);
         csv_.row(row);
-        return s;
+        lastRowTime_ = now.time;
     }
-    Real lastGap() const { return lastGap_; }
 
 private:
     static std::vector<std::string> columns(int nBodies)
@@ -150,9 +200,8 @@ private:
     }
 
     io::CsvWriter csv_;
-    int nBodies_;
-    Real link_, contact_;
-    Real lastGap_ = 0;
+    BodySampler& sampler_;
+    double lastRowTime_ = -1;
 };
 
 } // namespace sph::modules

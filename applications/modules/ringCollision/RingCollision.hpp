@@ -4,9 +4,10 @@
 //                   constant/ringProperties (RingsParameters);
 //   setUp           the two rings flying at each other, the terms, the log;
 //   run             the time loop with .vtp/.pvd output (U, p, rho, stress components, von Mises,
-//                   ringId), postProcessing/solidEnergy.csv every step and
-//                   postProcessing/bodies.csv (BodyMonitor: ring centres, velocities, clusters
-//                   per ring at 1.5 dx, smallest gap) every 10 steps;
+//                   ringId), the function objects: postProcessing/solidEnergy.csv every step and
+//                   postProcessing/bodies.csv (the type ringBodies, BodyMonitor: ring centres,
+//                   velocities, clusters per ring at 1.5 dx, smallest gap) every 10 steps; the
+//                   summary's samples every 10 steps (whatever the bodies file's schedule);
 //   postProcess     the final state sampled; the summary logged and written to
 //                   postProcessing/ringSummary.csv:
 //   energyDriftBeforeContact   max |E - E0| / E0 while no pair of particles of different rings
@@ -32,6 +33,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <memory>
 #include <optional>
 #include <string>
 #include <utility>
@@ -95,22 +97,37 @@ public:
     void run()
     {
         auto& scene = *scene_;
-        // On a restart bodies.csv continues after its last regular row (an interrupted run's
-        // final sample is dropped).
-        bodies_.emplace(files_.dir(), 2, 1.5 * dx_, contact_,
-                        settings_.start
-                            ? settings_.startState().get("ringMonitor", running().size()).back()
-                            : -1.0);
+        sampler_.emplace(scene.particles(), scene.body(), 2, 1.5 * dx_, contact_);
+        // The bodies files (ringBodies entries) built for this run, whose last row times go into
+        // every checkpoint: a restart continues each file after its last scheduled row (an
+        // interrupted run's final row is dropped).
+        std::vector<const BodyMonitor*> bodyFiles;
+        const auto lastRowKey = [](const std::string& name) { return "bodiesLastRow_" + name; };
+        using Scene = SolidScene<Model>;
+        const auto addMonitors = [&](functionObjects::FunctionObjectTableOf<Scene>& table) {
+            table.add("ringBodies", BodyMonitor::keys(),
+                      [&](const functionObjects::FunctionObjectContext& c,
+                          const functionObjects::SceneViewOf<Scene>&) {
+                          double keepRowsUpTo = c.resumeAfter;
+                          if (settings_.start && settings_.startState().has(lastRowKey(c.name)))
+                              keepRowsUpTo = settings_.startState().get(lastRowKey(c.name), 1)[0];
+                          auto monitor = std::make_unique<BodyMonitor>(c, *sampler_, keepRowsUpTo);
+                          bodyFiles.push_back(monitor.get());
+                          return monitor;
+                      });
+            table.addDefault("bodies", "ringBodies");
+        };
         const Real p0 = ringMass_ * speed_, L0 = p0 * rings_.outerRadius;
         auto monitor = [&](Real t, long step, const functionObjects::SolidEnergy& e) {
             if (step == 0) E0_ = e.total();
             Eend_ = e.total();
+            lastStep_ = step;
             momentumErr_ = std::max(momentumErr_, e.momentum.norm() / p0);
             angularErr_ = std::max(angularErr_, std::abs(e.angularMomentum) / L0);
             if (step % 10 != 0) return;
-            last_ = bodies_->write(scene.particles(), scene.body(), t);
-            lastSample_ = t;
-            if (bodies_->lastGap() < contact_)
+            const BodySample& sample = sampler_->at(step);
+            last_ = sample.bodies;
+            if (sample.minGap < contact_)
             {
                 if (contactStart_ < 0) contactStart_ = t;
                 contactEnd_ = t;
@@ -120,17 +137,21 @@ public:
         };
         setups::runSolidScene<Model>(
             scene, settings_, files_, limits_, "ringId", monitor, {},
-            [&] { return io::StateMap{{"ringMonitor", io::packScalars(running())}}; },
-            [&](const io::CheckpointState& c) { c.unpackScalars("ringMonitor", running()); });
+            [&] {
+                io::StateMap state{{"ringMonitor", io::packScalars(running())}};
+                for (const BodyMonitor* f : bodyFiles)
+                    state[lastRowKey(f->name())] = {f->lastRowTime()};
+                return state;
+            },
+            [&](const io::CheckpointState& c) { c.unpackScalars("ringMonitor", running()); },
+            addMonitors);
     }
 
     void postProcess()
     {
-        const auto& scene = *scene_;
-        // The final state is always sampled (a row unless the last step was).
-        const Real tEnd = settings_.control.endTime;
-        last_ = lastSample_ < tEnd ? bodies_->write(scene.particles(), scene.body(), tEnd)
-                                   : bodies_->measure(scene.particles(), scene.body());
+        // The final state is always sampled (the bodies files' final rows are the same state).
+        const BodySample& final = sampler_->at(lastStep_);
+        last_ = final.bodies;
         worst();
         const std::vector<std::pair<const char*, double>> figures{
             {"energyDriftBeforeContact", drift_},
@@ -145,7 +166,7 @@ public:
             {"contactEnd", contactEnd_},
             {"finalUx0", last_[0].velocity[0]},
             {"finalUx1", last_[1].velocity[0]},
-            {"finalGap", bodies_->lastGap()},
+            {"finalGap", final.minGap},
             {"initialSpeed", speed_},
             {"kernelSupport", contact_}};
         std::printf("\nRing collision summary (postProcessing/ringSummary.csv):\n");
@@ -163,16 +184,15 @@ public:
     }
 
 private:
-    // The summary's running figures and the time of the last bodies.csv row go into every
-    // checkpoint, so that a restarted run sums up the whole run.
+    // The summary's running figures go into every checkpoint, so that a restarted run sums up
+    // the whole run.
     std::vector<Real*> running()
     {
         return {&E0_, &drift_, &momentumErr_, &angularErr_, &Eend_, &contactStart_, &contactEnd_,
-                &maxClusters_[0], &maxClusters_[1], &minLargest_[0], &minLargest_[1],
-                &lastSample_};
+                &maxClusters_[0], &maxClusters_[1], &minLargest_[0], &minLargest_[1]};
     }
 
-    // The worst integrity of each ring so far, from the last bodies.csv sample.
+    // The worst integrity of each ring so far, from the last sample.
     void worst()
     {
         for (int b = 0; b < 2; ++b)
@@ -192,11 +212,12 @@ private:
     std::optional<SolidScene<Model>> scene_;
     TimeStepLimits limits_;
 
-    std::optional<BodyMonitor> bodies_;
+    std::optional<BodySampler> sampler_;
     std::vector<BodyState> last_;
+    long lastStep_ = -1;  // of the run's last state (this run's; the final sample's step)
     Real E0_ = 0, drift_ = 0, momentumErr_ = 0, angularErr_ = 0, Eend_ = 0;
     Real contactStart_ = -1, contactEnd_ = -1;  // contactStart >= 0: contact seen
-    Real maxClusters_[2] = {0, 0}, minLargest_[2] = {1, 1}, lastSample_ = -1;
+    Real maxClusters_[2] = {0, 0}, minLargest_[2] = {1, 1};
 };
 
 } // namespace sph::modules

@@ -133,15 +133,20 @@ public:
         RunTime     // at the first step at or after each multiple of writeInterval seconds
     };
 
-    static WriteSchedule read(const io::Dictionary& d, double startTime)
+    // 'defaultControl', 'defaultInterval': the type's schedule when the entry gives none (a
+    // monitor written every 10 steps); an entry that names another writeControl counts from 1.
+    static WriteSchedule read(const io::Dictionary& d, double startTime,
+                              const std::string& defaultControl = "timeStep",
+                              double defaultInterval = 1)
     {
         WriteSchedule s;
         const std::vector<std::string> controls{"timeStep", "writeTime", "runTime"};
         const std::string word =
-            d.found("writeControl") ? d.getWord("writeControl", controls) : "timeStep";
+            d.found("writeControl") ? d.getWord("writeControl", controls) : defaultControl;
         s.control_ = word == "writeTime" ? Control::WriteTime
                      : word == "runTime" ? Control::RunTime
                                          : Control::TimeStep;
+        if (word == defaultControl) s.interval_ = defaultInterval;
         if (d.found("writeInterval"))
         {
             s.interval_ = d.getPositive("writeInterval");
@@ -204,8 +209,12 @@ public:
         return keys;
     }
 
-    explicit FunctionObject(const FunctionObjectContext& c)
-        : name_(c.name), schedule_(WriteSchedule::read(c.dict, c.startTime()))
+    // 'defaultControl', 'defaultInterval': the type's schedule unless its entry gives one.
+    explicit FunctionObject(const FunctionObjectContext& c,
+                            const std::string& defaultControl = "timeStep",
+                            double defaultInterval = 1)
+        : name_(c.name),
+          schedule_(WriteSchedule::read(c.dict, c.startTime(), defaultControl, defaultInterval))
     {
     }
     virtual ~FunctionObject() = default;

@@ -1,12 +1,15 @@
 // FunctionObjectTypes: the function objects every application offers, whatever its scene
 // (probes, fieldMinMax), and the view of a scene they are built on. The run tails add their
-// own monitors (fluidMonitor: setups/FluidRunSettings.hpp; solidEnergy: SolidRunSettings.hpp).
+// own monitors (fluidMonitor: setups/FluidRunSettings.hpp; solidEnergy: SolidRunSettings.hpp),
+// and an application its own through AddFunctionObjects (e.g. damBreak's damBreakFront:
+// applications/modules/damBreak/DamBreakMonitor.hpp).
 #pragma once
 
 #include "sph/functionObjects/FieldMinMax.hpp"
 #include "sph/functionObjects/FunctionObjectTable.hpp"
 #include "sph/functionObjects/Probes.hpp"
 
+#include <functional>
 #include <type_traits>
 
 namespace sph::functionObjects
@@ -32,5 +35,12 @@ FunctionObjectTable<View> genericFunctionObjects()
     table.template add<FieldMinMax<View>>("fieldMinMax");
     return table;
 }
+
+// The table of a scene's run, and what an application passes to its run tail
+// (setups::runFluidScene, runSolidScene) to add its own types and default entries to it.
+template <class Scene>
+using FunctionObjectTableOf = FunctionObjectTable<SceneViewOf<Scene>>;
+template <class Scene>
+using AddFunctionObjects = std::function<void(FunctionObjectTableOf<Scene>&)>;
 
 } // namespace sph::functionObjects

@@ -94,20 +94,24 @@ void logTransportVelocity(const Scene& scene, const FluidProperties& fluid)
 // (may be empty) is called after each step with the time, 'stopRequested' after it (a non-empty
 // reason ends the run early, e.g. at steady state), 'afterWrite' after each .vtp is written, with
 // its time; 'saveState' and 'restoreState' put the scene's own state (a controller, ...) into
-// every checkpoint and take it back on a restart (TimeLoop's hooks of the same names).
+// every checkpoint and take it back on a restart (TimeLoop's hooks of the same names);
+// 'addFunctionObjects' adds the application's own function-object types and default entries
+// (its monitors) to the table, after fluidMonitor.
 template <class Model, class Scene>
 void runFluidScene(Scene& scene, const FluidRunSettings& settings, io::CaseFiles& files,
                    const TimeStepLimits& limits, const std::function<void(Real)>& extraMonitor,
                    const std::function<std::string()>& stopRequested = {},
                    const std::function<void(Real)>& afterWrite = {},
                    const std::function<io::StateMap()>& saveState = {},
-                   const std::function<void(const io::CheckpointState&)>& restoreState = {})
+                   const std::function<void(const io::CheckpointState&)>& restoreState = {},
+                   const functionObjects::AddFunctionObjects<Scene>& addFunctionObjects = {})
 {
     const auto view = functionObjects::sceneView(scene);
     using View = std::decay_t<decltype(view)>;
     auto table = functionObjects::genericFunctionObjects<View>();
     table.template add<functionObjects::FluidMonitor<View>>("fluidMonitor");
     table.addDefault("fluidMonitor", "fluidMonitor");
+    if (addFunctionObjects) addFunctionObjects(table);
     auto functions = table.create(settings.control.functions.get(), view, files.dir(),
                                   settings.resumeAfter(), &std::cout);
     io::VtpWriter writer(files.dir(), files.name());

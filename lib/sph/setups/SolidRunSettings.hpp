@@ -103,14 +103,16 @@ std::vector<io::PointArray> solidArrays(const Scene& scene, const std::string& b
 // 'extraMonitor' (may be empty) is called after each step (and, on a fresh start, for the
 // initial state at step 0) with time, step and the energies. The scene's stress and body labels
 // go into every checkpoint; 'saveState' and 'restoreState' add the application's own (its
-// monitors' running figures).
+// monitors' running figures); 'addFunctionObjects' adds the application's own function-object
+// types and default entries (its monitors) to the table, after solidEnergy.
 template <class Model, class Scene>
 void runSolidScene(Scene& scene, const SolidRunSettings& settings, io::CaseFiles& files,
                    const TimeStepLimits& limits, const std::string& bodyName,
                    const std::function<void(Real, long, const functionObjects::SolidEnergy&)>& extraMonitor,
                    const std::function<std::string()>& stop = {},
                    const std::function<io::StateMap()>& saveState = {},
-                   const std::function<void(const io::CheckpointState&)>& restoreState = {})
+                   const std::function<void(const io::CheckpointState&)>& restoreState = {},
+                   const functionObjects::AddFunctionObjects<Scene>& addFunctionObjects = {})
 {
     // The energies of the current step, summed once for the solidEnergy file and extraMonitor.
     const Real shearModulus = settings.material.shearModulus();
@@ -129,6 +131,7 @@ void runSolidScene(Scene& scene, const SolidRunSettings& settings, io::CaseFiles
                   return std::make_unique<functionObjects::SolidEnergyMonitor>(c, energies);
               });
     table.addDefault("solidEnergy", "solidEnergy");
+    if (addFunctionObjects) addFunctionObjects(table);
     auto functions = table.create(settings.control.functions.get(), view, files.dir(),
                                   settings.resumeAfter(), &std::cout);
     io::VtpWriter writer(files.dir(), files.name());
