@@ -54,8 +54,6 @@ protected:
     void write(const functionObjects::RunState& now) override
     {
         const ParticleSet<2>& ps = ps_;
-        const Real time = now.time;
-        const auto& crossed = crossed_;
         Real front = 0, height = 0, mass = 0, ke = 0, pe = 0;
         long behind = 0;
         for (std::size_t i = 0; i < ps.realCount(); ++i)
@@ -67,10 +65,10 @@ protected:
             mass += ps.m[i];
             ke += 0.5 * ps.m[i] * ps.v[i].squaredNorm();
             pe += ps.m[i] * g_ * x[1];
-            behind += crossed(x) ? 1 : 0;
+            behind += crossed_(x) ? 1 : 0;
         }
-        const Real T = time * std::sqrt(2 * g_ / a_);
-        csv_.row({time, T, front, front / a_, height, height / a_, mass, ke, pe, ke + pe,
+        const Real T = now.time * std::sqrt(2 * g_ / a_);
+        csv_.row({now.time, T, front, front / a_, height, height / a_, mass, ke, pe, ke + pe,
                   double(behind)});
     }
 
