@@ -73,7 +73,7 @@ public:
         const Real link2 = linkDistance * linkDistance, range2 = range * range;
         Real gap2 = contactRange * contactRange;
         // Each pair once (j > i), on one thread: the union-find is not independent per particle.
-        forEachNeighbourhoodSerial(cells, n, [&](std::size_t i, const auto& near) {
+        forEachNeighbourhood(cells, n, [&](std::size_t i, const auto& near) {
             near.forEachCandidate([&](std::size_t j) {
                 if (j <= i) return;
                 const Real r2 = (ps.x[i] - ps.x[j]).squaredNorm();
@@ -87,7 +87,7 @@ public:
                 const std::size_t a = find(i), b = find(j);
                 if (a != b) parent[std::max(a, b)] = std::min(a, b);
             });
-        });
+        }, /*parallel=*/false);
         minGap = std::sqrt(gap2);
 
         std::vector<std::size_t> size(n, 0);

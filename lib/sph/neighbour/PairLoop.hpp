@@ -4,7 +4,7 @@
 // the same everywhere, fixed by the cell list alone:
 //
 //   forEachNeighbourhood(cells, n, fn)   fn(i, nb) for every particle i < n, in parallel over
-//                                        cells (dynamic chunks), particles in cell order;
+//                                        cells (dynamic chunks; or serial), particles in cell order;
 //   Neighbourhood::forEachWithin(...)    f(j, rij, r2) for each neighbour j with 0 < r2 < s^2,
 //                                        the stencil's cells in index order (rows of cells as one
 //                                        contiguous range of the sorted index);
@@ -88,13 +88,15 @@ private:
 // fn(i, neighbourhood) for every particle i < nTargets of the cell list (the others, ghosts,
 // are neighbours only). Cells are shared out in dynamic chunks: particles fill only part of the
 // grid (a dam-break column, two rings), so equal shares of cells would be unequal shares of work.
-// The neighbourhood is found once per cell, not once per particle.
+// The neighbourhood is found once per cell, not once per particle. 'parallel' false: one thread,
+// in cell order (a pass that is not independent per particle: BodyMonitor's union-find).
 template <int Dim, int Reach, class PerParticle>
-void forEachNeighbourhood(const CellList<Dim, Reach>& cells, std::size_t nTargets, PerParticle&& fn)
+void forEachNeighbourhood(const CellList<Dim, Reach>& cells, std::size_t nTargets, PerParticle&& fn,
+                          bool parallel = true)
 {
     const auto& sorted = cells.sortedIndex();
     const long nCells = static_cast<long>(cells.cellCount());
-#pragma omp parallel for schedule(dynamic, 32)
+#pragma omp parallel for schedule(dynamic, 32) if (parallel)
     for (long c = 0; c < nCells; ++c)
     {
         if (cells.cellStart(c) == cells.cellStart(c + 1)) continue;
@@ -104,22 +106,6 @@ void forEachNeighbourhood(const CellList<Dim, Reach>& cells, std::size_t nTarget
             const std::size_t i = sorted[k];
             if (i < nTargets) fn(i, near);
         }
-    }
-}
-
-// The same walk, on one thread, in cell order (passes that are not independent per particle:
-// the union-find of BodyMonitor).
-template <int Dim, int Reach, class PerParticle>
-void forEachNeighbourhoodSerial(const CellList<Dim, Reach>& cells, std::size_t nTargets,
-                                PerParticle&& fn)
-{
-    const auto& sorted = cells.sortedIndex();
-    for (std::size_t c = 0; c < cells.cellCount(); ++c)
-    {
-        if (cells.cellStart(c) == cells.cellStart(c + 1)) continue;
-        const Neighbourhood<Dim, Reach> near(cells, c);
-        for (std::size_t k = cells.cellStart(c); k < cells.cellStart(c + 1); ++k)
-            if (sorted[k] < nTargets) fn(sorted[k], near);
     }
 }
 

@@ -108,7 +108,7 @@ public:
         FieldView f = material_.fieldView(particles_);
         material_.beforePairs(particles_, cells_, domain_, kernel_, f);
         if constexpr (hasTransport)
-            if (terms_.template fieldActive<terms::TransportRate<Dim>>())
+            if (terms_.template fieldActive<Dim, terms::TransportRate>())
                 f.transportOffset = updateTransportOffset();
         rates_.resize(particles_.realCount());
         const Real support2 = kernel_.support() * kernel_.support();

@@ -34,7 +34,6 @@ struct XsphRate
 template <int Dim>
 struct TransportRate
 {
-    static constexpr int dim = Dim;
     static constexpr const char* fields = "transport";  // for the log's Memory line
     Vec<Dim> transport = Vec<Dim>::Zero();  // - (p_b / m_i) sum_j (V_i^2 + V_j^2) grad_i W_ij
 };

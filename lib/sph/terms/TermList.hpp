@@ -227,11 +227,12 @@ public:
 
     // Whether a listed term that declares the rate field Field is switched on in this case (a
     // term without active() always is): the scene then uses the field (the transport offset).
-    template <class Field>
+    template <int Dim, template <int> class Field>
     bool fieldActive() const
     {
-        return std::apply([](const auto&... term) { return (fieldActiveOne<Field>(term) || ... || false); },
-                          terms_);
+        return std::apply(
+            [](const auto&... term) { return (fieldActiveOne<Field<Dim>, Dim>(term) || ... || false); },
+            terms_);
     }
 
     template <class T>
@@ -289,11 +290,10 @@ private:
         if constexpr (detail::declares<T>(hook::check)) term.check(ps);
     }
 
-    template <class Field, class T>
+    template <class Field, int Dim, class T>
     static bool fieldActiveOne(const T& term)
     {
-        if constexpr (!detail::HasRate<T>::value) return false;
-        else if constexpr (!std::is_same_v<typename T::template Rate<Field::dim>, Field>) return false;
+        if constexpr (!std::is_same_v<typename detail::RateFieldOf<Dim, T>::type, Field>) return false;
         else if constexpr (detail::HasActive<T>::value) return term.active();
         else return true;
     }

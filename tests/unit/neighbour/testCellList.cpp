@@ -31,11 +31,11 @@ PairSet fromCells(const std::vector<Vec<2>>& x, const Domain<2>& d, double cut, 
     PairSet s;
     dup = 0;
     // The one pair loop (neighbour/PairLoop.hpp) over support-sized cells.
-    forEachNeighbourhoodSerial(cl, x.size(), [&](std::size_t i, const auto& near) {
+    forEachNeighbourhood(cl, x.size(), [&](std::size_t i, const auto& near) {
         near.forEachWithin(x.data(), d, x[i], cut * cut, [&](std::size_t j, const Vec<2>&, double) {
             if (!s.insert({i, j}).second) ++dup;
         });
-    });
+    }, /*parallel=*/false);
     return s;
 }
 
