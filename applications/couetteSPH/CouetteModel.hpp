@@ -15,14 +15,8 @@
 // No body force: it is not in this binary.
 #pragma once
 
-#include "sph/boundary/BoundaryParticles.hpp"
-#include "sph/boundary/GhostWalls.hpp"
-#include "sph/boundary/WallChoice.hpp"
-#include "sph/eos/Tait.hpp"
-#include "sph/integrators/IntegratorChoice.hpp"
-#include "sph/integrators/Leapfrog.hpp"
-#include "sph/integrators/PredictorCorrector.hpp"
-#include "sph/kernels/CubicSpline.hpp"
+#include "modules/channelFlow/ChannelWalls.hpp"
+#include "sph/scene/FluidScene.hpp"
 #include "sph/terms/ContinuityEquation.hpp"
 #include "sph/terms/DensityDiffusion.hpp"
 #include "sph/terms/MorrisViscosity.hpp"
@@ -32,20 +26,10 @@
 #include "sph/terms/XsphCorrection.hpp"
 
 struct CouetteModel
+    : sph::FluidModel<2,
+                      sph::terms::TermList<sph::terms::ContinuityEquation, sph::terms::DensityDiffusion,
+                                           sph::terms::PressureGradient, sph::terms::MorrisViscosity,
+                                           sph::terms::XsphCorrection, sph::terms::TransportVelocity>,
+                      sph::modules::ChannelWalls>
 {
-    static constexpr int dim = 2;
-    using Kernel = sph::kernels::CubicSpline<dim>;
-    using Eos = sph::eos::Tait;
-    using Terms = sph::terms::TermList<sph::terms::ContinuityEquation,
-                                       sph::terms::DensityDiffusion,
-                                       sph::terms::PressureGradient,
-                                       sph::terms::MorrisViscosity,
-                                       sph::terms::XsphCorrection,
-                                       sph::terms::TransportVelocity>;
-    // wallModel ghostParticles (seed §4.1, the default) or boundaryParticles (§4.2)
-    using Boundary = sph::boundary::WallChoice<sph::boundary::GhostWalls<dim>,
-                                               sph::boundary::BoundaryParticles<dim>>;
-    // timeIntegration predictorCorrector (seed §4, the default) or leapfrog (one evaluation a step)
-    using Integrator = sph::integrators::IntegratorChoice<sph::integrators::PredictorCorrector<dim>,
-                                                          sph::integrators::Leapfrog<dim>>;
 };

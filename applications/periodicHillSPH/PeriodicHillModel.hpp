@@ -16,11 +16,7 @@
 #pragma once
 
 #include "sph/boundary/BoundaryParticles.hpp"
-#include "sph/eos/Tait.hpp"
-#include "sph/integrators/IntegratorChoice.hpp"
-#include "sph/integrators/Leapfrog.hpp"
-#include "sph/integrators/PredictorCorrector.hpp"
-#include "sph/kernels/CubicSpline.hpp"
+#include "sph/scene/FluidScene.hpp"
 #include "sph/terms/ArtificialStress.hpp"
 #include "sph/terms/ArtificialViscosity.hpp"
 #include "sph/terms/BodyForce.hpp"
@@ -33,21 +29,12 @@
 #include "sph/terms/XsphCorrection.hpp"
 
 struct PeriodicHillModel
+    : sph::FluidModel<2,
+                      sph::terms::TermList<sph::terms::ContinuityEquation, sph::terms::DensityDiffusion,
+                                           sph::terms::PressureGradient, sph::terms::MorrisViscosity,
+                                           sph::terms::ArtificialViscosity, sph::terms::ArtificialStress,
+                                           sph::terms::XsphCorrection, sph::terms::TransportVelocity,
+                                           sph::terms::BodyForce<2>>,
+                      sph::boundary::BoundaryParticles<2>>
 {
-    static constexpr int dim = 2;
-    using Kernel = sph::kernels::CubicSpline<dim>;
-    using Eos = sph::eos::Tait;
-    using Terms = sph::terms::TermList<sph::terms::ContinuityEquation,
-                                       sph::terms::DensityDiffusion,
-                                       sph::terms::PressureGradient,
-                                       sph::terms::MorrisViscosity,
-                                       sph::terms::ArtificialViscosity,
-                                       sph::terms::ArtificialStress,
-                                       sph::terms::XsphCorrection,
-                                       sph::terms::TransportVelocity,
-                                       sph::terms::BodyForce<dim>>;
-    using Boundary = sph::boundary::BoundaryParticles<dim>;
-    // timeIntegration predictorCorrector (seed §4, the default) or leapfrog (one evaluation a step)
-    using Integrator = sph::integrators::IntegratorChoice<sph::integrators::PredictorCorrector<dim>,
-                                                          sph::integrators::Leapfrog<dim>>;
 };

@@ -89,12 +89,11 @@ public:
         using Table = functionObjects::FunctionObjectTableOf<FluidScene<Model>>;
         using View = functionObjects::SceneViewOf<FluidScene<Model>>;
         const auto addMonitors = [&](Table& table) {
-            table.add("damBreakFront", DamBreakMonitor::keys(),
+            using Monitor = DamBreakMonitor<typename Model::Boundary>;
+            table.add("damBreakFront", Monitor::keys(),
                       [&](const functionObjects::FunctionObjectContext& c, const View&) {
-                          return std::make_unique<DamBreakMonitor>(
-                              c, scene.particles(),
-                              [&](const Vec<2>& x) { return scene.boundary().crossed(x); },
-                              tank_.columnWidth, dx_, g_);
+                          return std::make_unique<Monitor>(c, scene.particles(), scene.boundary(),
+                                                           tank_.columnWidth, dx_, g_);
                       });
             table.addDefault("damBreak", "damBreakFront");
         };

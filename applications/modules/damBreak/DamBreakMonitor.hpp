@@ -18,29 +18,28 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <functional>
 #include <limits>
 
 namespace sph::modules
 {
 
+// Walls: the scene's boundary, asked walls.crossed(x) whether a position lies behind a wall (a
+// template parameter, not a std::function: it is asked once per particle each step).
+template <class Walls>
 class DamBreakMonitor : public functionObjects::FunctionObject
 {
 public:
-    // Whether a position lies behind a wall (the scene's boundary).
-    using CrossedWall = std::function<bool(const Vec<2>&)>;
-
     static std::vector<std::string> keys() { return {}; }
 
     // A restart (c.resumeAfter >= 0) keeps the file's rows up to that time (see CsvWriter).
     DamBreakMonitor(const functionObjects::FunctionObjectContext& c, const ParticleSet<2>& ps,
-                    CrossedWall crossed, Real columnWidth, Real dx, Real g)
+                    const Walls& walls, Real columnWidth, Real dx, Real g)
         : FunctionObject(c),
           csv_(c.caseDir / "postProcessing" / (c.name + ".csv"),
                {"time", "T", "front", "Z", "columnHeight", "H", "mass", "kineticEnergy",
                 "potentialEnergy", "totalEnergy", "particlesBehindWalls"},
                c.resumeAfter),
-          ps_(ps), crossed_(std::move(crossed)), a_(columnWidth), dx_(dx), g_(g)
+          ps_(ps), walls_(walls), a_(columnWidth), dx_(dx), g_(g)
     {
     }
 
@@ -65,7 +64,7 @@ protected:
             mass += ps.m[i];
             ke += 0.5 * ps.m[i] * ps.v[i].squaredNorm();
             pe += ps.m[i] * g_ * x[1];
-            behind += crossed_(x) ? 1 : 0;
+            behind += walls_.crossed(x) ? 1 : 0;
         }
         const Real T = now.time * std::sqrt(2 * g_ / a_);
         csv_.row({now.time, T, front, front / a_, height, height / a_, mass, ke, pe, ke + pe,
@@ -75,7 +74,7 @@ protected:
 private:
     io::CsvWriter csv_;
     const ParticleSet<2>& ps_;
-    CrossedWall crossed_;
+    const Walls& walls_;
     Real a_, dx_, g_;
 };
 

@@ -82,12 +82,12 @@ public:
         normInv_.resize(ps.realCount());
         const Real support2 = kernel.support() * kernel.support();
         forEachNeighbourhood(cells, ps.realCount(), [&](std::size_t i, const auto& near) {
-            Tensor<Dim> B = Tensor<Dim>::Zero();
-            near.forEachWithin(ps.x.data(), domain, ps.x[i], support2,
-                               [&](std::size_t j, const Vec<Dim>& rij, Real r2) {
-                                   B.noalias() -= (ps.m[j] / ps.rho[j]) *
-                                                  (rij * kernel.gradient(rij, std::sqrt(r2)).transpose());
-                               });
+            const Tensor<Dim> B = near.sumWithin(
+                ps.x.data(), domain, ps.x[i], support2, Tensor<Dim>(Tensor<Dim>::Zero()),
+                [&](Tensor<Dim>& sum, std::size_t j, const Vec<Dim>& rij, Real r2) SPH_LAMBDA_INLINE {
+                    sum.noalias() -=
+                        (ps.m[j] / ps.rho[j]) * (rij * kernel.gradient(rij, std::sqrt(r2)).transpose());
+                });
             normInv_[i] = terms::VelocityGradient::normalisationInverse<Dim>(B);
         });
         f.normInv = normInv_.data();

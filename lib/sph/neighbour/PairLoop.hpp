@@ -8,6 +8,8 @@
 //   Neighbourhood::forEachWithin(...)    f(j, rij, r2) for each neighbour j with 0 < r2 < s^2,
 //                                        the stencil's cells in index order (rows of cells as one
 //                                        contiguous range of the sorted index);
+//   Neighbourhood::sumWithin(..., init, f) the same walk as a sum: f(acc, j, rij, r2) adds each
+//                                        neighbour's part to the walk's own accumulator;
 //   neighbourhoodOfPoint(cells, p)       the same walk around an arbitrary point.
 //
 // Gather form: each particle's sum is made by one thread in this fixed order, so results do not
@@ -56,6 +58,19 @@ public:
         walk<false>(x, domain, xi, support2, f);
     }
 
+    // The sum over the neighbours within 'support' of xi (r2 = 0 excluded, as forEachWithin): acc
+    // starts as 'init' and f(acc, j, rij, r2) adds each neighbour's part. The accumulator is the
+    // walk's own local, not a reference the caller's closure captured, so the compiler keeps it
+    // in registers across the loop (a sum captured by reference stayed in memory).
+    template <class Acc, class F>
+    SPH_ALWAYS_INLINE Acc sumWithin(const Vec<Dim>* x, const Domain<Dim>& domain, const Vec<Dim>& xi,
+                                    Real support2, Acc init, F&& f) const
+    {
+        Acc acc = init;
+        walk<false>(x, domain, xi, support2, f, acc);
+        return acc;
+    }
+
     // The same including r2 = 0: the particles around a point (a probe on a particle counts it).
     template <class F>
     SPH_ALWAYS_INLINE void forEachInSupport(const Vec<Dim>* x, const Domain<Dim>& domain,
@@ -65,9 +80,10 @@ public:
     }
 
 private:
-    template <bool coincident, class F>
+    // f(lead..., j, rij, r2) for each candidate within the support ('lead': an accumulator).
+    template <bool coincident, class F, class... Lead>
     SPH_ALWAYS_INLINE void walk(const Vec<Dim>* x, const Domain<Dim>& domain, const Vec<Dim>& xi,
-                                Real support2, F& f) const
+                                Real support2, F& f, Lead&... lead) const
     {
         for (int n = 0; n < nRanges_; ++n)
             for (std::size_t k = ranges_[n].first, end = ranges_[n].second; k < end; ++k)
@@ -76,7 +92,7 @@ private:
                 const Vec<Dim> rij = domain.separation(xi, x[j]);
                 const Real r2 = rij.squaredNorm();
                 if (r2 >= support2 || (!coincident && r2 == 0.0)) continue;
-                f(j, rij, r2);
+                f(lead..., j, rij, r2);
             }
     }
 

@@ -115,35 +115,39 @@ public:
         const bool wantsW = Terms::needsW && terms_.wantsW();
 
         forEachNeighbourhood(cells_, particles_.realCount(), [&](std::size_t i, const auto& near) {
-            SceneRates r;
             const materials::PairSums sums = material_.pairSums(particles_, i);
             if (sums == materials::PairSums::None)
             {
-                rates_[i] = r;
+                rates_[i] = SceneRates{};
                 return;
             }
-            const bool all = sums == materials::PairSums::All;
-            terms::PairGeometry<Dim> g;
-            near.forEachWithin(f.x, domain_, f.x[i], support2,
-                               [&](std::size_t j, const Vec<Dim>& rij, Real r2) SPH_LAMBDA_INLINE {
-                                   g.rij = rij;
-                                   g.r2 = r2;
-                                   g.r = std::sqrt(r2);
-                                   g.gradW = kernel_.gradient(g.rij, g.r);
-                                   if (!all)
-                                   {
-                                       terms_.densityPair(f, i, j, g, r);
-                                       return;
-                                   }
-                                   if constexpr (Terms::needsW)
-                                       if (wantsW) g.W = kernel_.value(g.r);
-                                   terms_.pair(f, i, j, g, r);
-                               });
-            if (all)
+            // The pair's geometry: r_ij, |r_ij|, grad_i W_ij and, where a term that is on needs it, W.
+            const auto geometry = [&](const Vec<Dim>& rij, Real r2, bool withW) SPH_LAMBDA_INLINE {
+                terms::PairGeometry<Dim> g;
+                g.rij = rij;
+                g.r2 = r2;
+                g.r = std::sqrt(r2);
+                g.gradW = kernel_.gradient(g.rij, g.r);
+                if constexpr (Terms::needsW)
+                    if (withW) g.W = kernel_.value(g.r);
+                return g;
+            };
+            if (sums == materials::PairSums::DensityOnly)
             {
-                terms_.particle(i, r);
-                terms_.finish(f, i, r);
+                rates_[i] = near.sumWithin(
+                    f.x, domain_, f.x[i], support2, SceneRates{},
+                    [&](SceneRates& r, std::size_t j, const Vec<Dim>& rij, Real r2) SPH_LAMBDA_INLINE {
+                        terms_.densityPair(f, i, j, geometry(rij, r2, false), r);
+                    });
+                return;
             }
+            SceneRates r = near.sumWithin(
+                f.x, domain_, f.x[i], support2, SceneRates{},
+                [&](SceneRates& r, std::size_t j, const Vec<Dim>& rij, Real r2) SPH_LAMBDA_INLINE {
+                    terms_.pair(f, i, j, geometry(rij, r2, wantsW), r);
+                });
+            terms_.particle(i, r);
+            terms_.finish(f, i, r);
             rates_[i] = r;
         });
     }

@@ -6,6 +6,7 @@
 #include "sph/neighbour/CellList.hpp"
 #include "sph/neighbour/PairLoop.hpp"
 
+#include <cmath>
 #include <random>
 #include <set>
 
@@ -165,4 +166,32 @@ BOOST_AUTO_TEST_CASE(neighbourRangesMatchBruteForce)
         BOOST_TEST(dup2 == 0u);
         BOOST_TEST(exact.size() > 100u);
     }
+}
+
+// sumWithin adds exactly the neighbours forEachWithin visits, in the same order (the scenes'
+// rates are sums made this way): the sum of j * |r_ij| over each particle's neighbours,
+// compared bit for bit, with a periodic axis.
+BOOST_AUTO_TEST_CASE(sumWithinAddsTheNeighboursOfForEachWithinInOrder)
+{
+    Domain<2> d;
+    d.upper = Vec<2>(1.0, 0.6);
+    d.periodic = {true, false};
+    const auto x = randomCloud(500, d, 7);
+    const double cut = 0.08;
+    CellList<2, 2> cl;
+    cl.build(x, x.size(), d, cut);
+    std::vector<double> visited(x.size()), summed(x.size(), -1.0);
+    std::size_t withNeighbours = 0;
+    forEachNeighbourhood(cl, x.size(), [&](std::size_t i, const auto& near) {
+        near.forEachWithin(x.data(), d, x[i], cut * cut, [&](std::size_t j, const Vec<2>&, double r2) {
+            visited[i] += double(j) * std::sqrt(r2);
+        });
+        summed[i] = near.sumWithin(x.data(), d, x[i], cut * cut, 0.0,
+                                   [](double& s, std::size_t j, const Vec<2>&, double r2) {
+                                       s += double(j) * std::sqrt(r2);
+                                   });
+        if (summed[i] > 0) ++withNeighbours;
+    }, /*parallel=*/false);
+    BOOST_TEST(withNeighbours > 400u);
+    for (std::size_t i = 0; i < x.size(); ++i) BOOST_TEST(summed[i] == visited[i]);
 }
