@@ -27,9 +27,12 @@
 
 struct CouetteModel
     : sph::FluidModel<2,
-                      sph::terms::TermList<sph::terms::ContinuityEquation, sph::terms::DensityDiffusion,
-                                           sph::terms::PressureGradient, sph::terms::MorrisViscosity,
-                                           sph::terms::XsphCorrection, sph::terms::TransportVelocity>,
+                      sph::terms::TermList<sph::terms::ContinuityEquation,
+                                           sph::terms::DensityDiffusion,
+                                           sph::terms::PressureGradient,
+                                           sph::terms::MorrisViscosity,
+                                           sph::terms::XsphCorrection,
+                                           sph::terms::TransportVelocity>,
                       sph::modules::ChannelWalls>
 {
 };

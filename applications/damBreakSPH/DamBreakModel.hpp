@@ -19,9 +19,12 @@
 
 struct DamBreakModel
     : sph::FluidModel<2,
-                      sph::terms::TermList<sph::terms::ContinuityEquation, sph::terms::PressureGradient,
-                                           sph::terms::MorrisViscosity, sph::terms::ArtificialViscosity,
-                                           sph::terms::ArtificialStress, sph::terms::XsphCorrection,
+                      sph::terms::TermList<sph::terms::ContinuityEquation,
+                                           sph::terms::PressureGradient,
+                                           sph::terms::MorrisViscosity,
+                                           sph::terms::ArtificialViscosity,
+                                           sph::terms::ArtificialStress,
+                                           sph::terms::XsphCorrection,
                                            sph::terms::BodyForce<2>>,
                       sph::boundary::BoundaryParticles<2>>
 {

@@ -30,10 +30,14 @@
 
 struct PeriodicHillModel
     : sph::FluidModel<2,
-                      sph::terms::TermList<sph::terms::ContinuityEquation, sph::terms::DensityDiffusion,
-                                           sph::terms::PressureGradient, sph::terms::MorrisViscosity,
-                                           sph::terms::ArtificialViscosity, sph::terms::ArtificialStress,
-                                           sph::terms::XsphCorrection, sph::terms::TransportVelocity,
+                      sph::terms::TermList<sph::terms::ContinuityEquation,
+                                           sph::terms::DensityDiffusion,
+                                           sph::terms::PressureGradient,
+                                           sph::terms::MorrisViscosity,
+                                           sph::terms::ArtificialViscosity,
+                                           sph::terms::ArtificialStress,
+                                           sph::terms::XsphCorrection,
+                                           sph::terms::TransportVelocity,
                                            sph::terms::BodyForce<2>>,
                       sph::boundary::BoundaryParticles<2>>
 {

@@ -16,9 +16,12 @@
 
 struct PoiseuilleModel
     : sph::FluidModel<2,
-                      sph::terms::TermList<sph::terms::ContinuityEquation, sph::terms::DensityDiffusion,
-                                           sph::terms::PressureGradient, sph::terms::MorrisViscosity,
-                                           sph::terms::XsphCorrection, sph::terms::TransportVelocity,
+                      sph::terms::TermList<sph::terms::ContinuityEquation,
+                                           sph::terms::DensityDiffusion,
+                                           sph::terms::PressureGradient,
+                                           sph::terms::MorrisViscosity,
+                                           sph::terms::XsphCorrection,
+                                           sph::terms::TransportVelocity,
                                            sph::terms::BodyForce<2>>,
                       sph::modules::ChannelWalls>
 {

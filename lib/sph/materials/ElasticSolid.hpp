@@ -84,10 +84,11 @@ public:
         forEachNeighbourhood(cells, ps.realCount(), [&](std::size_t i, const auto& near) {
             const Tensor<Dim> B = near.sumWithin(
                 ps.x.data(), domain, ps.x[i], support2, Tensor<Dim>(Tensor<Dim>::Zero()),
-                [&](Tensor<Dim>& sum, std::size_t j, const Vec<Dim>& rij, Real r2) SPH_LAMBDA_INLINE {
-                    sum.noalias() -=
-                        (ps.m[j] / ps.rho[j]) * (rij * kernel.gradient(rij, std::sqrt(r2)).transpose());
-                });
+                [&](Tensor<Dim>& sum, std::size_t j, const Vec<Dim>& rij, Real r2)
+                    SPH_LAMBDA_INLINE {
+                        const Vec<Dim> gradW = kernel.gradient(rij, std::sqrt(r2));
+                        sum.noalias() -= (ps.m[j] / ps.rho[j]) * (rij * gradW.transpose());
+                    });
             normInv_[i] = terms::VelocityGradient::normalisationInverse<Dim>(B);
         });
         f.normInv = normInv_.data();

@@ -63,8 +63,8 @@ public:
     // walk's own local, not a reference the caller's closure captured, so the compiler keeps it
     // in registers across the loop (a sum captured by reference stayed in memory).
     template <class Acc, class F>
-    SPH_ALWAYS_INLINE Acc sumWithin(const Vec<Dim>* x, const Domain<Dim>& domain, const Vec<Dim>& xi,
-                                    Real support2, Acc init, F&& f) const
+    SPH_ALWAYS_INLINE Acc sumWithin(const Vec<Dim>* x, const Domain<Dim>& domain,
+                                    const Vec<Dim>& xi, Real support2, Acc init, F&& f) const
     {
         Acc acc = init;
         walk<false>(x, domain, xi, support2, f, acc);

@@ -121,7 +121,8 @@ public:
                 rates_[i] = SceneRates{};
                 return;
             }
-            // The pair's geometry: r_ij, |r_ij|, grad_i W_ij and, where a term that is on needs it, W.
+            // The pair's geometry: r_ij, |r_ij|, grad_i W_ij and, where a term that is on needs
+            // it, W.
             const auto geometry = [&](const Vec<Dim>& rij, Real r2, bool withW) SPH_LAMBDA_INLINE {
                 terms::PairGeometry<Dim> g;
                 g.rij = rij;
@@ -136,16 +137,16 @@ public:
             {
                 rates_[i] = near.sumWithin(
                     f.x, domain_, f.x[i], support2, SceneRates{},
-                    [&](SceneRates& r, std::size_t j, const Vec<Dim>& rij, Real r2) SPH_LAMBDA_INLINE {
-                        terms_.densityPair(f, i, j, geometry(rij, r2, false), r);
-                    });
+                    [&](SceneRates& sum, std::size_t j, const Vec<Dim>& rij, Real r2)
+                        SPH_LAMBDA_INLINE {
+                            terms_.densityPair(f, i, j, geometry(rij, r2, false), sum);
+                        });
                 return;
             }
             SceneRates r = near.sumWithin(
                 f.x, domain_, f.x[i], support2, SceneRates{},
-                [&](SceneRates& r, std::size_t j, const Vec<Dim>& rij, Real r2) SPH_LAMBDA_INLINE {
-                    terms_.pair(f, i, j, geometry(rij, r2, wantsW), r);
-                });
+                [&](SceneRates& sum, std::size_t j, const Vec<Dim>& rij, Real r2)
+                    SPH_LAMBDA_INLINE { terms_.pair(f, i, j, geometry(rij, r2, wantsW), sum); });
             terms_.particle(i, r);
             terms_.finish(f, i, r);
             rates_[i] = r;

@@ -16,8 +16,8 @@
 // a plate. The finish stage must run before HookeJaumannRate's (list it first in the Model).
 //
 // 'kernelCorrected' is 'corrected' plus the same B^{-1} in the momentum equation
-// (SolidMomentum): the scene then computes B_i^{-1} of every particle in a pass before the
-// force loop (SolidScene). The pair of corrected gradient and corrected momentum equation is
+// (SolidMomentum): the material then computes B_i^{-1} of every particle in a pass before the
+// force loop (ElasticSolid::beforePairs), which the gradient uses as well. The pair of corrected gradient and corrected momentum equation is
 // the linearisation of total-Lagrangian corrected SPH; the standard pair leaves the plate's
 // surface rows too soft (validation/oscillatingPlate).
 //
@@ -28,6 +28,7 @@
 
 #include "sph/terms/FieldView.hpp"
 #include "sph/terms/PairGeometry.hpp"
+#include "sph/terms/SolidFieldView.hpp"
 #include "sph/terms/TermContext.hpp"
 #include "sph/terms/TermHooks.hpp"
 
@@ -69,14 +70,19 @@ public:
     {
         const Real Vj = f.m[j] / f.rho[j];
         rates.gradV.noalias() += Vj * ((f.v[j] - f.v[i]) * g.gradW.transpose());
-        if (corrected_) rates.gradVNormalisation.noalias() -= Vj * (g.rij * g.gradW.transpose());
+        // kernelCorrected: B_i^{-1} is the material's, from its pass before the pair loop (the
+        // same sum over the same neighbours in the same order), so it is not summed twice.
+        if (corrected_ && !momentum_)
+            rates.gradVNormalisation.noalias() -= Vj * (g.rij * g.gradW.transpose());
     }
 
-    template <class F, int Dim>
-    void finish(const F&, std::size_t, VelocityGradientRate<Dim>& rates) const
+    // With kernelCorrected the field view must carry B^{-1} (f.normInv: ElasticSolid sets it).
+    template <int Dim>
+    void finish(const SolidFieldView<Dim>& f, std::size_t i, VelocityGradientRate<Dim>& rates) const
     {
         if (!corrected_) return;
-        rates.gradV = rates.gradV * normalisationInverse<Dim>(rates.gradVNormalisation);
+        if (momentum_) rates.gradV = rates.gradV * f.normInv[i];
+        else rates.gradV = rates.gradV * normalisationInverse<Dim>(rates.gradVNormalisation);
     }
 
     bool corrected() const { return corrected_; }

@@ -183,9 +183,10 @@ BOOST_AUTO_TEST_CASE(sumWithinAddsTheNeighboursOfForEachWithinInOrder)
     std::vector<double> visited(x.size()), summed(x.size(), -1.0);
     std::size_t withNeighbours = 0;
     forEachNeighbourhood(cl, x.size(), [&](std::size_t i, const auto& near) {
-        near.forEachWithin(x.data(), d, x[i], cut * cut, [&](std::size_t j, const Vec<2>&, double r2) {
-            visited[i] += double(j) * std::sqrt(r2);
-        });
+        near.forEachWithin(x.data(), d, x[i], cut * cut,
+                           [&](std::size_t j, const Vec<2>&, double r2) {
+                               visited[i] += double(j) * std::sqrt(r2);
+                           });
         summed[i] = near.sumWithin(x.data(), d, x[i], cut * cut, 0.0,
                                    [](double& s, std::size_t j, const Vec<2>&, double r2) {
                                        s += double(j) * std::sqrt(r2);

@@ -368,7 +368,8 @@ BOOST_AUTO_TEST_CASE(correctedMomentumIsTheAdjointOfTheCorrectedGradient)
     BOOST_TEST(both.correctsMomentum());
     std::vector<Tensor<2>> Binv(n);
     for (std::size_t i = 0; i < n; ++i)
-        Binv[i] = VelocityGradient::normalisationInverse<2>(sp.sum(both, i).gradVNormalisation);
+        Binv[i] =
+            VelocityGradient::normalisationInverse<2>(sp.sum(gradientOnly, i).gradVNormalisation);
     const SolidMomentum momentum;
     // work + stress power, relative to the stress power
     auto imbalance = [&](const VelocityGradient& grad, bool correctMomentum) {
