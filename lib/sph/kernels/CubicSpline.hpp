@@ -24,6 +24,7 @@ class CubicSpline
 {
 public:
     static constexpr const char* name = "cubicSpline";
+    static constexpr int dim = Dim;
     static constexpr Real supportFactor = 2.0;  // support radius = 2 h
 
     explicit CubicSpline(Real h)

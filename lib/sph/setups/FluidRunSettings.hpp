@@ -115,8 +115,8 @@ void runFluidScene(Scene& scene, const FluidRunSettings& settings, io::CaseFiles
     auto functions = table.create(settings.control.functions.get(), view, files.dir(),
                                   settings.resumeAfter(), &std::cout);
     io::VtpWriter writer(files.dir(), files.name());
-    BlowUpGuard<2> guard(settings.densityBand[0] * settings.fluid.rho0,
-                         settings.densityBand[1] * settings.fluid.rho0);
+    BlowUpGuard<Scene::Dim> guard(settings.densityBand[0] * settings.fluid.rho0,
+                                  settings.densityBand[1] * settings.fluid.rho0);
     guard.setDomain(scene.domain());
     TimeLoop<Scene, typename Model::Integrator> loop(scene, settings.control, limits, guard,
                                                      writer, files.dir(), std::cout);

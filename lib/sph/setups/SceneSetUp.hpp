@@ -18,11 +18,12 @@ namespace sph::setups
 // The context a fluid's terms build themselves from: smoothing length h, initial spacing dx, the
 // fluid's properties, the body force (gravity, a driving force, or 0) and system/sphSchemes.
 // 'kernelAtSpacing' W(dx, h) is what the artificial stress divides by; a scene whose Model lists
-// no artificial stress may leave it 0.
-inline terms::TermContext<2> fluidTermContext(const FluidRunSettings& settings, Real h, Real dx,
-                                              const Vec<2>& bodyForce, Real kernelAtSpacing)
+// no artificial stress may leave it 0. The dimension is the body force's.
+template <int Dim>
+terms::TermContext<Dim> fluidTermContext(const FluidRunSettings& settings, Real h, Real dx,
+                                         const Vec<Dim>& bodyForce, Real kernelAtSpacing)
 {
-    terms::TermContext<2> c;
+    terms::TermContext<Dim> c;
     c.h = h;
     c.dx = dx;
     c.rho0 = settings.fluid.rho0;

@@ -40,11 +40,11 @@ struct SolidRunSettings : RunSettings
         return s;
     }
 
-    // The context the terms build themselves from.
+    // The context the terms build themselves from (of the kernel's dimension).
     template <class Kernel>
-    terms::TermContext<2> termContext(Real dx, const Kernel& kernel) const
+    terms::TermContext<Kernel::dim> termContext(Real dx, const Kernel& kernel) const
     {
-        terms::TermContext<2> c;
+        terms::TermContext<Kernel::dim> c;
         c.h = kernel.h();
         c.dx = dx;
         c.rho0 = material.rho0;
@@ -71,16 +71,21 @@ struct SolidRunSettings : RunSettings
     }
 };
 
-// The .vtp point arrays of a solid: stress components (sigma = -p I + S, plane strain sigma_zz =
-// -p - (S_xx + S_yy)), von Mises stress sqrt(3/2 S:S), and the body label under 'bodyName'.
+// The .vtp point arrays of a solid: stress components (sigma = -p I + S; in 2D plane strain,
+// sigma_zz = -p - (S_xx + S_yy); in 3D sigma_zz, and sigmaXZ, sigmaYZ after the others), von
+// Mises stress sqrt(3/2 S:S), and the body label under 'bodyName'.
 template <class Scene>
 std::vector<io::PointArray> solidArrays(const Scene& scene, const std::string& bodyName)
 {
+    constexpr bool is3D = Scene::Dim == 3;
     const auto& ps = scene.particles();
     const std::size_t n = ps.realCount();
     io::PointArray xx{"sigmaXX", 1, {}}, yy{"sigmaYY", 1, {}}, xy{"sigmaXY", 1, {}},
-        zz{"sigmaZZ", 1, {}}, vm{"vonMises", 1, {}}, body{bodyName, 1, {}};
+        zz{"sigmaZZ", 1, {}}, vm{"vonMises", 1, {}}, body{bodyName, 1, {}},
+        xz{"sigmaXZ", 1, {}}, yz{"sigmaYZ", 1, {}};
     for (auto* a : {&xx, &yy, &xy, &zz, &vm, &body}) a->values.resize(n);
+    if constexpr (is3D)
+        for (auto* a : {&xz, &yz}) a->values.resize(n);
     const auto& S = scene.deviatoricStress();
     for (std::size_t i = 0; i < n; ++i)
     {
@@ -88,11 +93,19 @@ std::vector<io::PointArray> solidArrays(const Scene& scene, const std::string& b
         xx.values[i] = sigma(0, 0);
         yy.values[i] = sigma(1, 1);
         xy.values[i] = sigma(0, 1);
-        zz.values[i] = -ps.p[i] - S[i].trace();
+        if constexpr (is3D)
+        {
+            zz.values[i] = sigma(2, 2);
+            xz.values[i] = sigma(0, 2);
+            yz.values[i] = sigma(1, 2);
+        }
+        else
+            zz.values[i] = -ps.p[i] - S[i].trace();
         vm.values[i] = std::sqrt(1.5 * scene.deviatoricSquared(i));
         body.values[i] = scene.body()[i];
     }
-    return {xx, yy, xy, zz, vm, body};
+    if constexpr (is3D) return {xx, yy, xy, zz, vm, body, xz, yz};
+    else return {xx, yy, xy, zz, vm, body};
 }
 
 // Run a built solid scene to endTime (or until 'stop' answers a reason): .vtp/.pvd output with
@@ -135,8 +148,8 @@ void runSolidScene(Scene& scene, const SolidRunSettings& settings, io::CaseFiles
     auto functions = table.create(settings.control.functions.get(), view, files.dir(),
                                   settings.resumeAfter(), &std::cout);
     io::VtpWriter writer(files.dir(), files.name());
-    BlowUpGuard<2> guard(settings.densityBand[0] * settings.material.rho0,
-                         settings.densityBand[1] * settings.material.rho0);
+    BlowUpGuard<Scene::Dim> guard(settings.densityBand[0] * settings.material.rho0,
+                                  settings.densityBand[1] * settings.material.rho0);
     TimeLoop<Scene, typename Model::Integrator> loop(scene, settings.control, limits, guard,
                                                      writer, files.dir(), std::cout);
     if (settings.start) loop.resumeFrom(*settings.start);

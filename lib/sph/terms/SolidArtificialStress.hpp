@@ -6,7 +6,8 @@
 //       s1 = c^2 sxx + 2 s c sxy + s^2 syy,  s2 = s^2 sxx - 2 s c sxy + c^2 syy (c = cos, s = sin);
 //   R'_k = -xi s_k / rho_i^2 where s_k > 0 (tension), else 0;
 //   back to x, y: R_xx = R'_1 c^2 + R'_2 s^2, R_yy = R'_1 s^2 + R'_2 c^2, R_xy = (R'_1 - R'_2) s c.
-// (3D: the same with the eigenvectors of sigma.) Applied per Cartesian component instead, a
+// 3D: the three principal directions are the eigenvectors Q of sigma, R = Q diag(R'_k) Q^T
+// (tested against hand-computed cases, tests/unit/dim3). Applied per Cartesian component instead, a
 // shear stress would switch the term on in directions that are not in tension. A negative R
 // enters eq. (15) like a pressure: it pushes apart the particle pairs whose tension would make
 // them clump, and grows as they approach through phi^n (tested on two particles).
