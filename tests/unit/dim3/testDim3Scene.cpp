@@ -29,6 +29,8 @@
 #include "sph/terms/TransportVelocity.hpp"
 #include "sph/terms/XsphCorrection.hpp"
 
+#include "../scene/MomentumBalance.hpp"
+
 #include <vtkDataArray.h>
 #include <vtkPointData.h>
 #include <vtkPolyData.h>
@@ -184,37 +186,17 @@ BOOST_AUTO_TEST_CASE(everyFluidTermConservesMomentumIn3D)
 {
     auto scene = randomFluid(3);
     scene.computeRates(0.0);
-    const auto& ps = scene.particles();
-    Vec<3> total = Vec<3>::Zero();
-    double scale = 0;
-    for (std::size_t i = 0; i < ps.realCount(); ++i)
-    {
-        total += ps.m[i] * scene.rates()[i].dvdt;
-        scale += ps.m[i] * scene.rates()[i].dvdt.norm();
-    }
-    BOOST_TEST(scale > 0.0);
-    BOOST_TEST(total.norm() / scale < 1e-12);
-
-    auto momentum = [](const auto& s) {
-        Vec<3> P = Vec<3>::Zero();
-        double mv = 0;
-        for (std::size_t i = 0; i < s.particles().realCount(); ++i)
-        {
-            P += s.particles().m[i] * s.particles().v[i];
-            mv += s.particles().m[i] * s.particles().v[i].norm();
-        }
-        return std::make_pair(P, mv);
-    };
+    BOOST_TEST(test::forceImbalance(scene) < 1e-12);
     for (const char* scheme : {"predictorCorrector", "leapfrog"})
     {
         auto s = randomFluid(4);
         AllFluidTermsModel::Integrator integrator;
         integrator.select(scheme);
-        const auto [P0, mv0] = momentum(s);
+        const auto before = test::momentumOf(s.particles());
         for (int k = 0; k < 5; ++k) integrator.step(s, k * 1e-6, 1e-6);
-        const auto [P1, mv1] = momentum(s);
-        BOOST_TEST((P1 - P0).norm() / mv0 < 1e-12);
-        BOOST_TEST(mv1 != mv0);  // the particles' velocities did change
+        const auto after = test::momentumOf(s.particles());
+        BOOST_TEST((after.total - before.total).norm() / before.magnitudes < 1e-12);
+        BOOST_TEST(after.magnitudes != before.magnitudes);  // the velocities did change
     }
 }
 
@@ -281,17 +263,12 @@ BOOST_AUTO_TEST_CASE(elasticCubeKeepsItsMomentumIn3D)
 {
     const Vec<3> v0(1.0, -0.5, 0.25);
     auto scene = cube(v0, 0.01, 2);
-    auto momentum = [&]() {
-        Vec<3> P = Vec<3>::Zero();
-        for (std::size_t i = 0; i < scene.particles().realCount(); ++i)
-            P += scene.particles().m[i] * scene.particles().v[i];
-        return P;
-    };
-    const Vec<3> P0 = momentum();
+    const Vec<3> P0 = test::momentumOf(scene.particles()).total;
     integrators::PredictorCorrector<3> pc;
     for (int s = 0; s < 200; ++s) pc.step(scene, s * 2e-6, 2e-6);
     const double mass = solidRho0 * std::pow(6 * sdx, 3);
-    BOOST_TEST((momentum() - P0).norm() / (mass * v0.norm()) < 1e-13);
+    const Vec<3> P = test::momentumOf(scene.particles()).total;
+    BOOST_TEST((P - P0).norm() / (mass * v0.norm()) < 1e-13);
     Tensor<3> largest = Tensor<3>::Zero();
     for (const auto& S : scene.deviatoricStress()) largest = largest.cwiseMax(S.cwiseAbs());
     BOOST_TEST(largest.minCoeff() > 0.0);

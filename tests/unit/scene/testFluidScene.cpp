@@ -4,6 +4,7 @@
 #define BOOST_TEST_MODULE testFluidScene
 #include <boost/test/unit_test.hpp>
 
+#include "MomentumBalance.hpp"
 #include "sph/terms/XsphCorrection.hpp"
 #include "sph/boundary/GhostWalls.hpp"
 #include "sph/eos/Tait.hpp"
@@ -66,16 +67,7 @@ BOOST_AUTO_TEST_CASE(symmetricTermsConserveLinearMomentum)
 {
     auto scene = randomCloud(7);
     scene.computeRates(0.0);
-    const auto& ps = scene.particles();
-    Vec<2> total = Vec<2>::Zero();
-    double scale = 0;
-    for (std::size_t i = 0; i < ps.realCount(); ++i)
-    {
-        total += ps.m[i] * scene.rates()[i].dvdt;
-        scale += ps.m[i] * scene.rates()[i].dvdt.norm();
-    }
-    BOOST_TEST(scale > 0.0);
-    BOOST_TEST(total.norm() / scale < 1e-12);
+    BOOST_TEST(test::forceImbalance(scene) < 1e-12);
 }
 
 BOOST_AUTO_TEST_CASE(ratesAreBitIdenticalOnOneAndTwoThreads)

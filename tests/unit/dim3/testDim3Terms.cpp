@@ -1,25 +1,20 @@
 // The library in 3D, pieces without a scene: the cubic spline's 3D normalisation (it integrates
-// to 1 on a lattice, its gradient has the first-moment identity), the cell list and pair loop
-// against brute force (Reach 1 and 2, periodic axes, rows of cells as ranges, a fixed order),
-// and the solid's 3D stress terms on hand-computed cases (Jaumann rate, principal-axis
-// artificial stress, S:S without an implied out-of-plane component).
-#define BOOST_TEST_MODULE testDim3Kernels
+// to 1 on a lattice, its gradient has the first-moment identity) and the solid's 3D stress terms
+// on hand-computed cases (Jaumann rate, principal-axis artificial stress, S:S without an implied
+// out-of-plane component). The cell list and pair loop in 3D: tests/unit/neighbour/testCellList.
+#define BOOST_TEST_MODULE testDim3Terms
 #include <boost/test/unit_test.hpp>
 
 #include "sph/boundary/FixedParticles.hpp"
 #include "sph/kernels/CubicSpline.hpp"
-#include "sph/neighbour/CellList.hpp"
-#include "sph/neighbour/PairLoop.hpp"
 #include "sph/scene/SolidScene.hpp"
 #include "sph/terms/HookeJaumannRate.hpp"
 #include "sph/terms/SolidArtificialStress.hpp"
 
 #include <Eigen/Geometry>
-#include <omp.h>
 
 #include <cmath>
 #include <random>
-#include <set>
 
 using namespace sph;
 
@@ -115,137 +110,6 @@ BOOST_AUTO_TEST_CASE(cubicSplineGradientIsTheDerivativeIn3D)
     }
     BOOST_TEST(W.value(2.0 * h) == 0.0);
     BOOST_TEST(std::abs(W.value(0.0) * M_PI * h * h * h - 1.0) < 1e-15);
-}
-
-namespace
-{
-using PairSet = std::set<std::pair<std::size_t, std::size_t>>;
-
-PairSet bruteForce(const std::vector<Vec<3>>& x, const Domain<3>& d, double cut)
-{
-    PairSet s;
-    for (std::size_t i = 0; i < x.size(); ++i)
-        for (std::size_t j = 0; j < x.size(); ++j)
-            if (i != j && d.separation(x[i], x[j]).norm() < cut) s.insert({i, j});
-    return s;
-}
-
-// The pairs the one pair loop finds (neighbour/PairLoop.hpp), serially; 'dup' counts pairs
-// met twice.
-template <int Reach>
-PairSet fromPairLoop(const std::vector<Vec<3>>& x, const Domain<3>& d, double cut, std::size_t& dup)
-{
-    CellList<3, Reach> cl;
-    cl.build(x, x.size(), d, cut);
-    PairSet s;
-    dup = 0;
-    forEachNeighbourhood(cl, x.size(), [&](std::size_t i, const auto& near) {
-        near.forEachWithin(x.data(), d, x[i], cut * cut, [&](std::size_t j, const Vec<3>&, double) {
-            if (!s.insert({i, j}).second) ++dup;
-        });
-    }, /*parallel=*/false);
-    return s;
-}
-
-std::vector<Vec<3>> randomCloud(std::size_t n, const Domain<3>& d, unsigned seed)
-{
-    std::mt19937 gen(seed);
-    std::vector<Vec<3>> x(n);
-    for (auto& p : x)
-        for (int a = 0; a < 3; ++a)
-            p[a] = std::uniform_real_distribution<double>(d.lower[a], d.upper[a])(gen);
-    return x;
-}
-} // namespace
-
-// Every kind of axis, Reach 1 and 2: non-periodic, periodic with room (the stencil wraps at the
-// seam: two ranges a row), periodic narrower than the stencil (duplicates removed).
-BOOST_AUTO_TEST_CASE(pairLoopMatchesBruteForceIn3D)
-{
-    struct Case { Vec<3> hi; std::array<bool, 3> periodic; double cut; };
-    const Case cases[] = {{Vec<3>(1.0, 0.6, 0.5), {false, false, false}, 0.12},
-                          {Vec<3>(1.0, 0.5, 0.5), {true, false, false}, 0.12},
-                          {Vec<3>(0.6, 0.7, 0.8), {true, true, true}, 0.13},
-                          {Vec<3>(0.7, 0.5, 0.25), {false, true, true}, 0.1},   // 2 / 5 cells on z
-                          {Vec<3>(0.18, 0.5, 0.6), {true, false, true}, 0.1}};  // 1 / 3 cells on x
-    unsigned seed = 20;
-    for (const auto& c : cases)
-    {
-        Domain<3> d;
-        d.upper = c.hi;
-        d.periodic = c.periodic;
-        const auto x = randomCloud(900, d, seed++);
-        const auto exact = bruteForce(x, d, c.cut);
-        std::size_t dup1 = 0, dup2 = 0;
-        BOOST_TEST((fromPairLoop<1>(x, d, c.cut, dup1) == exact));
-        BOOST_TEST((fromPairLoop<2>(x, d, c.cut, dup2) == exact));
-        BOOST_TEST(dup1 == 0u);
-        BOOST_TEST(dup2 == 0u);
-        BOOST_TEST(exact.size() > 500u);  // the test is not vacuous
-    }
-}
-
-// An interior cell's stencil is (2 Reach + 1)^2 rows along axis 0, each one range of the
-// sorted index, and the ranges hold exactly the particles of the (2 Reach + 1)^3 cells.
-BOOST_AUTO_TEST_CASE(neighbourRangesAreRowsOfCellsIn3D)
-{
-    Domain<3> d;
-    d.upper = Vec<3>(1.0, 1.0, 1.0);
-    const auto x = randomCloud(4000, d, 5);
-    CellList<3, 2> cl;
-    cl.build(x, x.size(), d, 0.2);  // cells of 0.1
-    BOOST_TEST(cl.cellsPerAxis()[2] >= 10);  // floor(span / 0.1) + 1 along a bounded axis
-    const std::size_t centre = cl.cellIndex(Vec<3>(0.55, 0.55, 0.55));
-    std::array<std::pair<std::size_t, std::size_t>, CellList<3, 2>::stencilSize()> ranges;
-    const int n = cl.neighbourRanges(centre, ranges);
-    BOOST_TEST(n == 25);
-    std::size_t inRanges = 0, inCells = 0;
-    for (int r = 0; r < n; ++r) inRanges += ranges[r].second - ranges[r].first;
-    cl.forEachNeighbourCell(centre, [&](std::size_t c) {
-        inCells += cl.cellStart(c + 1) - cl.cellStart(c);
-    });
-    BOOST_TEST(inRanges == inCells);
-    BOOST_TEST(inCells > 300u);
-}
-
-// The order is fixed by the cell list alone: a sum over neighbours is the same bit for bit
-// through forEachWithin and sumWithin, serial and on two threads.
-BOOST_AUTO_TEST_CASE(neighbourSumsHaveOneOrderIn3D)
-{
-    Domain<3> d;
-    d.upper = Vec<3>(0.8, 0.6, 0.5);
-    d.periodic = {true, false, true};
-    const auto x = randomCloud(1500, d, 9);
-    const double cut = 0.11;
-    CellList<3, 2> cl;
-    cl.build(x, x.size(), d, cut);
-    auto sums = [&](bool parallel) {
-        std::vector<double> s(x.size());
-        forEachNeighbourhood(cl, x.size(), [&](std::size_t i, const auto& near) {
-            s[i] = near.sumWithin(x.data(), d, x[i], cut * cut, 0.0,
-                                  [](double& acc, std::size_t j, const Vec<3>& rij, double r2) {
-                                      acc += double(j) * std::sqrt(r2) + rij[2];
-                                  });
-        }, parallel);
-        return s;
-    };
-    std::vector<double> visited(x.size(), 0.0);
-    forEachNeighbourhood(cl, x.size(), [&](std::size_t i, const auto& near) {
-        near.forEachWithin(x.data(), d, x[i], cut * cut,
-                           [&](std::size_t j, const Vec<3>& rij, double r2) {
-                               visited[i] += double(j) * std::sqrt(r2) + rij[2];
-                           });
-    }, false);
-    const int saved = omp_get_max_threads();
-    const auto serial = sums(false);
-    omp_set_num_threads(2);
-    const auto parallel = sums(true);
-    omp_set_num_threads(saved);
-    for (std::size_t i = 0; i < x.size(); ++i)
-    {
-        BOOST_TEST(serial[i] == visited[i]);
-        BOOST_TEST(parallel[i] == serial[i]);
-    }
 }
 
 namespace
