@@ -3,7 +3,7 @@
 // channel in 2D; every fluid term with boundary particles conserving momentum; an elastic cube
 // translating rigidly (exactly) and, perturbed, keeping its momentum; a 3D ParticleSet through
 // the .vtp writer (read back with VTK's XML reader) and through a checkpoint (bit for bit).
-// The run tail (setups::runFluidScene) is instantiated for 3D.
+// The solid's .vtp arrays in 3D; the fluid run tail (setups::runFluidScene) instantiated for 3D.
 #define BOOST_TEST_MODULE testDim3Scene
 #include <boost/test/unit_test.hpp>
 
@@ -18,6 +18,7 @@
 #include "sph/scene/ParticleCheckpoint.hpp"
 #include "sph/scene/SolidScene.hpp"
 #include "sph/setups/FluidRunSettings.hpp"
+#include "sph/setups/SolidRunSettings.hpp"
 #include "sph/terms/ArtificialStress.hpp"
 #include "sph/terms/ArtificialViscosity.hpp"
 #include "sph/terms/BodyForce.hpp"
@@ -272,6 +273,31 @@ BOOST_AUTO_TEST_CASE(elasticCubeKeepsItsMomentumIn3D)
     Tensor<3> largest = Tensor<3>::Zero();
     for (const auto& S : scene.deviatoricStress()) largest = largest.cwiseMax(S.cwiseAbs());
     BOOST_TEST(largest.minCoeff() > 0.0);
+}
+
+// The solid's .vtp arrays in 3D: the 2D ones first (sigmaZZ now the stress's own), then
+// sigmaXZ and sigmaYZ; von Mises sqrt(3/2 S:S) with the nine components.
+BOOST_AUTO_TEST_CASE(solidArraysIn3D)
+{
+    auto scene = cube(Vec<3>(0.3, 0.2, -0.1), 0.05, 6);
+    integrators::PredictorCorrector<3> pc;
+    for (int s = 0; s < 20; ++s) pc.step(scene, s * 2e-6, 2e-6);
+    const auto arrays = setups::solidArrays(scene, "body");
+    const char* names[] = {"sigmaXX", "sigmaYY", "sigmaXY", "sigmaZZ",
+                           "vonMises", "body", "sigmaXZ", "sigmaYZ"};
+    BOOST_REQUIRE(arrays.size() == 8u);
+    for (int k = 0; k < 8; ++k) BOOST_TEST(arrays[k].name == names[k]);
+    for (std::size_t i = 0; i < scene.particles().realCount(); ++i)
+    {
+        const Tensor<3> sigma = scene.stress(i);
+        const Tensor<3>& S = scene.deviatoricStress()[i];
+        BOOST_TEST(arrays[3].values[i] == sigma(2, 2));
+        BOOST_TEST(arrays[6].values[i] == sigma(0, 2));
+        BOOST_TEST(arrays[7].values[i] == sigma(1, 2));
+        BOOST_TEST(std::abs(arrays[4].values[i] - std::sqrt(1.5 * S.squaredNorm())) <=
+                   1e-12 * arrays[4].values[i]);
+    }
+    BOOST_TEST(arrays[6].values[0] != 0.0);
 }
 
 namespace
