@@ -35,8 +35,25 @@ if(SPH_NATIVE)
     add_compile_options(-march=native)
 endif()
 
+include(GNUInstallDirs)
 add_subdirectory(lib)
 add_subdirectory(applications)
+
+# cmake --install build --prefix P: P/bin (applications, utilities), P/include (sph/, modules/,
+# the Models), P/lib (libsph.a, cmake/sphSuite/: find_package(sphSuite)), P/etc (bashrc and
+# RunFunctions: the tools on PATH and runApplication, for cases anywhere).
+include(CMakePackageConfigHelpers)
+set(SPH_CMAKE_PACKAGE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/sphSuite)
+install(EXPORT sphSuiteTargets NAMESPACE sphSuite:: DESTINATION ${SPH_CMAKE_PACKAGE_DIR})
+configure_package_config_file(cmake/sphSuiteConfig.cmake.in
+                              ${CMAKE_CURRENT_BINARY_DIR}/sphSuiteConfig.cmake
+                              INSTALL_DESTINATION ${SPH_CMAKE_PACKAGE_DIR})
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/sphSuiteConfigVersion.cmake
+                                 COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/sphSuiteConfig.cmake
+              ${CMAKE_CURRENT_BINARY_DIR}/sphSuiteConfigVersion.cmake
+        DESTINATION ${SPH_CMAKE_PACKAGE_DIR})
+install(FILES etc/bashrc etc/RunFunctions DESTINATION etc)
 
 if(SPH_BUILD_TESTS)
     find_package(Boost REQUIRED COMPONENTS unit_test_framework)

@@ -1,9 +1,18 @@
 # The one core library every application links.
 file(GLOB_RECURSE SPH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/sph/*.cpp)
 add_library(sph ${SPH_SOURCES})
-target_include_directories(sph PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(sph PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
+                                      $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(sph PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX ${VTK_LIBRARIES}
                       PRIVATE ${HDF5_C_LIBRARIES})
 target_include_directories(sph PRIVATE ${HDF5_C_INCLUDE_DIRS})
 target_compile_definitions(sph PRIVATE ${HDF5_C_DEFINITIONS})
 target_compile_features(sph PUBLIC cxx_std_17)
+# sph::version() reports the project's VERSION (-version, the log's banner).
+set_property(SOURCE ${CMAKE_CURRENT_SOURCE_DIR}/sph/core/Version.cpp APPEND PROPERTY
+             COMPILE_DEFINITIONS SPH_SUITE_VERSION="${PROJECT_VERSION}")
+
+# Installed (cmake --install): the library and its headers, include/sph/...
+install(TARGETS sph EXPORT sphSuiteTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY sph DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.hpp")

@@ -188,6 +188,14 @@ add_test(NAME functionObjects
                  ${PROJECT_SOURCE_DIR}/tutorials ${SPH_TEST_WORK}/functionObjects)
 set_tests_properties(functionObjects PROPERTIES LABELS regression)
 
+# A user's workflow outside the repository: cmake --install into a prefix, a copied tutorial's
+# Allrun from PREFIX/etc/bashrc alone (passing, refused over its logs, a failing comparison
+# failing it), and an application of one's own built with find_package(sphSuite).
+add_test(NAME installedWorkflow
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/installedWorkflow.sh ${CMAKE_BINARY_DIR}
+                 ${PROJECT_SOURCE_DIR} ${SPH_TEST_WORK}/installedWorkflow)
+set_tests_properties(installedWorkflow PROPERTIES LABELS regression TIMEOUT 900)
+
 # Regression: every bad input gives its clear error and exit code 1. The foreign HDF5 files of
 # its restart cases are written by a small program on the HDF5 C library (tests/writeForeignHdf5).
 add_executable(writeForeignHdf5 regression/writeForeignHdf5.c)

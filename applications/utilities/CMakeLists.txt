@@ -8,3 +8,4 @@ set_target_properties(hillCompare PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BI
 add_executable(vtpToCsv vtpToCsv/vtpToCsv.cpp)
 target_link_libraries(vtpToCsv PRIVATE sph)
 set_target_properties(vtpToCsv PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+install(TARGETS channelCompare hillCompare vtpToCsv RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

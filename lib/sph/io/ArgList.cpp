@@ -1,6 +1,7 @@
 #include "sph/io/ArgList.hpp"
 
 #include "sph/core/FatalError.hpp"
+#include "sph/core/Version.hpp"
 
 namespace sph::io
 {
@@ -21,6 +22,10 @@ ArgList::ArgList(int argc, char** argv, std::string application, std::string des
         if (arg == "-help" || arg == "--help" || arg == "-h")
         {
             help_ = true;
+        }
+        else if (arg == "-version" || arg == "--version")
+        {
+            version_ = true;
         }
         else if (arg == "-case")
         {
@@ -45,7 +50,7 @@ ArgList::ArgList(int argc, char** argv, std::string application, std::string des
     restartGiven = restartGiven || restart_ || !restartFile_.empty();
     if (restart_ && !restartFile_.empty())
         throw FatalError("give either -restart (the newest checkpoint) or -restartFrom FILE, not both");
-    if (!help_)
+    if (!help_ && !version_)
     {
         std::error_code ec;
         if (!std::filesystem::is_directory(caseDir_, ec))
@@ -53,15 +58,22 @@ ArgList::ArgList(int argc, char** argv, std::string application, std::string des
     }
 }
 
+std::string ArgList::versionLine() const
+{
+    return application_ + " (sphSuite " + version() + ")";
+}
+
 std::string ArgList::usage() const
 {
-    return "Usage: " + application_ + " [OPTIONS]\n\n" + description_ +
+    return "Usage: " + application_ + " [OPTIONS]    (sphSuite " + version() + ")\n\n" +
+           description_ +
            "\n\nOptions:\n"
            "  -case DIR   run the case in folder DIR (default: the current folder)\n"
            "  -restart    continue from the newest checkpoint in <case>/checkpoints\n"
            "  -restartFrom FILE\n"
            "              continue from the checkpoint FILE (e.g. the last good state of a\n"
            "              blow-up, checkpoints/blowUp_lastGood.h5)\n"
+           "  -version    print the sphSuite version and exit\n"
            "  -help       print this usage and exit\n";
 }
 

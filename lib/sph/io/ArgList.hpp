@@ -1,6 +1,7 @@
 // ArgList: the command line of an application, as OpenFOAM's: '-case DIR' (default: the
 // current folder), '-restart' (continue from the newest checkpoint), '-restartFrom FILE'
-// (continue from that checkpoint) and '-help'. Unknown options are an error, not ignored.
+// (continue from that checkpoint), '-version' (the sphSuite version) and '-help'. Unknown
+// options are an error, not ignored.
 #pragma once
 
 #include <filesystem>
@@ -20,6 +21,10 @@ public:
     const std::string& application() const { return application_; }
     // True when -help was given: the caller prints usage() and exits 0.
     bool helpRequested() const { return help_; }
+    // True when -version was given: the caller prints versionLine() and exits 0.
+    bool versionRequested() const { return version_; }
+    // "<application> (sphSuite <version>)"
+    std::string versionLine() const;
     bool restart() const { return restart_; }
     // -restartFrom FILE (as given; relative paths are taken from the current folder), or "".
     const std::string& restartFile() const { return restartFile_; }
@@ -33,6 +38,7 @@ private:
     std::string description_;
     std::filesystem::path caseDir_ = ".";
     bool help_ = false;
+    bool version_ = false;
     bool restart_ = false;
     std::string restartFile_;
 };

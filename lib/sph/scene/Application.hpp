@@ -4,6 +4,7 @@
 #pragma once
 
 #include "sph/core/FatalError.hpp"
+#include "sph/core/Version.hpp"
 #include "sph/io/ArgList.hpp"
 
 #include <exception>
@@ -28,8 +29,14 @@ inline int runApplication(int argc, char** argv, const std::string& program,
             std::cout << args.usage();
             return 0;
         }
+        if (args.versionRequested())
+        {
+            std::cout << args.versionLine() << "\n";
+            return 0;
+        }
         std::cout << "/*---------------------------------------------------------------------------*\\\n"
-                  << "  sphSuite: smoothed-particle hydrodynamics | " << program << "\n"
+                  << "  sphSuite " << version() << ": smoothed-particle hydrodynamics | " << program
+                  << "\n"
                   << "\\*---------------------------------------------------------------------------*/\n"
                   << "Case    : " << std::filesystem::absolute(args.caseDir()).lexically_normal().string()
                   << "\nThreads : " << omp_get_max_threads() << " (OpenMP; set OMP_NUM_THREADS)\n\n";
