@@ -188,6 +188,21 @@ add_test(NAME functionObjects
                  ${PROJECT_SOURCE_DIR}/tutorials ${SPH_TEST_WORK}/functionObjects)
 set_tests_properties(functionObjects PROPERTIES LABELS regression)
 
+# Run hygiene: every tutorial's Allclean removes all a run writes (checkpoints included); a
+# restart drops (and names) listed .vtp files that were removed; one run per case folder (the
+# lock: refusal naming the running pid, removal on SIGTERM and FatalError, stale takeover).
+add_test(NAME runHygiene
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/regression/runHygiene.sh ${CMAKE_BINARY_DIR}/bin
+                 ${PROJECT_SOURCE_DIR} ${SPH_TEST_WORK}/runHygiene)
+set_tests_properties(runHygiene PROPERTIES LABELS regression TIMEOUT 600)
+
+# The controlDict's writeFormat and writePrecision in the .vtp, and stopAt writeNow, noWriteNow
+# and an invalid word edited into a running case.
+add_test(NAME controlDictEntries
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/regression/controlDictEntries.sh ${CMAKE_BINARY_DIR}/bin
+                 ${PROJECT_SOURCE_DIR}/tutorials ${SPH_TEST_WORK}/controlDictEntries)
+set_tests_properties(controlDictEntries PROPERTIES LABELS regression TIMEOUT 600)
+
 # A user's workflow outside the repository: cmake --install into a prefix, a copied tutorial's
 # Allrun from PREFIX/etc/bashrc alone (passing, refused over its logs, a failing comparison
 # failing it), and an application of one's own built with find_package(sphSuite).

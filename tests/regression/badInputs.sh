@@ -187,6 +187,14 @@ check startTimeNonZero couette $D "startTime must be 0" "sed -i 's/^startTime .*
 check minDeltaTNegative poiseuille $D "'minDeltaT' must be non-negative" "echo 'minDeltaT -1e-6;' >> $D"
 check minDeltaTFixedStep couette $D "only applies with 'adjustTimeStep yes;'" "sed -i 's/^adjustTimeStep .*/adjustTimeStep no;/; /^safetyFactor/d' $D && printf 'deltaT 1e-3;\\nminDeltaT 1e-6;\\n' >> $D"
 check minDeltaTAboveEnd damBreak $D "minDeltaT = 1 is not below endTime" "echo 'minDeltaT 1;' >> $D"
+# The output format and stopping: each entry accepted is used, or refused.
+check writeFormatUnknown couette $D "Unknown writeFormat 'banana'. Valid: \(binary ascii\)" "printf 'writeFormat banana;\\nwritePrecision 3;\\n' >> $D"
+check writeFormatSolid ringCollision $D "Unknown writeFormat 'ASCII'. Valid: \(binary ascii\)" "echo 'writeFormat ASCII;' >> $D"
+check writePrecisionBinary poiseuille $D "only applies with 'writeFormat ascii;'" "echo 'writePrecision 3;' >> $D"
+check writePrecisionRange damBreak $D "'writePrecision' must be in the range \[1, 17\]" "printf 'writeFormat ascii;\\nwritePrecision 30;\\n' >> $D"
+check writePrecisionFraction couette $D "writePrecision must be a whole number of digits" "printf 'writeFormat ascii;\\nwritePrecision 6.5;\\n' >> $D"
+check timePrecisionRefused oscillatingPlate $D "timePrecision is not a sphSuite entry" "echo 'timePrecision 6;' >> $D"
+check stopAtUnknown poiseuille $D "Unknown stopAt 'nextWrite'. Valid: \(endTime writeNow noWriteNow\)" "echo 'stopAt nextWrite;' >> $D"
 
 # Function objects (system/controlDict 'functions'): the type, the entry's keys, the probes.
 check functionUnknownType couette $D "Unknown function object type probe. Valid types are: \(fieldMinMax fluidMonitor probes\)" "printf 'functions\\n{\\n    probe1 { type probe; fields (U); }\\n}\\n' >> $D"

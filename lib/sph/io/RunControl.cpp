@@ -1,8 +1,10 @@
+#include "sph/core/FatalError.hpp"
 #include "sph/core/Format.hpp"
 #include "sph/io/RunControl.hpp"
 
 #include <cmath>
 #include <iostream>
+#include <sys/stat.h>
 
 namespace sph::io
 {
@@ -22,8 +24,7 @@ RunControl RunControl::read(const Dictionary& d, const std::string& programName)
     if (d.found("startFrom") &&
         d.getWord("startFrom", {"startTime", "latestTime"}) == "latestTime")
         rc.startFrom = StartFrom::LatestTime;
-    if (d.found("stopAt"))
-        d.getWord("stopAt", {"endTime"});
+    rc.stopAt = readStopAt(d);
     rc.startTime = d.getOrDefault<double>("startTime", 0.0);
     if (rc.startTime != 0.0)
         d.fatal("startTime", "startTime must be 0: a run starts from its initial state, or continues "
@@ -92,6 +93,23 @@ RunControl RunControl::read(const Dictionary& d, const std::string& programName)
     }
     else if (d.found("checkpointControl"))
         d.fatal("checkpointControl", "checkpointControl is given but checkpointInterval is not");
+    if (d.found("writeFormat"))
+        rc.asciiOutput = d.getWord("writeFormat", {"binary", "ascii"}) == "ascii";
+    if (d.found("writePrecision"))
+    {
+        if (!rc.asciiOutput)
+            d.fatal("writePrecision", "writePrecision (significant digits of the numbers) only "
+                                      "applies with 'writeFormat ascii;': binary output keeps "
+                                      "every digit");
+        const double digits = d.getInRange("writePrecision", 1, 17);
+        if (digits != std::floor(digits))
+            d.fatal("writePrecision", "writePrecision must be a whole number of digits");
+        rc.writePrecision = static_cast<int>(digits);
+    }
+    if (d.found("timePrecision"))
+        d.fatal("timePrecision", "timePrecision is not a sphSuite entry: the output files are "
+                                 "numbered (VTK/<case>_NNNNNN.vtp), not named by their time, and "
+                                 "the .pvd gives each time to 12 significant digits; remove it");
     // The entries are checked where the run builds them (functionObjects/FunctionObjectTable):
     // the valid types depend on the application.
     if (d.found("functions"))
@@ -102,6 +120,74 @@ RunControl RunControl::read(const Dictionary& d, const std::string& programName)
         rc.functions = std::make_shared<const Dictionary>(d.subDict("functions"));
     }
     return rc;
+}
+
+const char* RunControl::stopAtWord(StopAt s)
+{
+    switch (s)
+    {
+    case StopAt::WriteNow: return "writeNow";
+    case StopAt::NoWriteNow: return "noWriteNow";
+    default: return "endTime";
+    }
+}
+
+RunControl::StopAt RunControl::readStopAt(const Dictionary& d)
+{
+    if (!d.found("stopAt")) return StopAt::EndTime;
+    const std::string w = d.getWord("stopAt", {"endTime", "writeNow", "noWriteNow"});
+    return w == "writeNow" ? StopAt::WriteNow : w == "noWriteNow" ? StopAt::NoWriteNow
+                                                                  : StopAt::EndTime;
+}
+
+StopAtWatch::StopAtWatch(const RunControl& control, std::ostream& log, Clock::duration interval)
+    : file_(control.fileName), log_(log), value_(control.stopAt), interval_(interval),
+      lastLook_(Clock::now())
+{
+    fileChanged();  // the file as it is now is the one read
+}
+
+bool StopAtWatch::fileChanged()
+{
+    struct stat st{};
+    if (file_.empty() || ::stat(file_.c_str(), &st) != 0) return false;  // mid-rename: later
+    // An edit in place changes the times (which may tick coarsely) and mostly the size; sed -i
+    // and most editors write a new file: another inode.
+    const FileStamp stamp{static_cast<long long>(st.st_ino),
+                          st.st_mtim.tv_sec * 1000000000LL + st.st_mtim.tv_nsec,
+                          st.st_ctim.tv_sec * 1000000000LL + st.st_ctim.tv_nsec,
+                          static_cast<long long>(st.st_size)};
+    if (stamp == stamp_) return false;
+    stamp_ = stamp;
+    return true;
+}
+
+RunControl::StopAt StopAtWatch::poll(Clock::time_point now)
+{
+    if (now - lastLook_ < interval_) return value_;
+    lastLook_ = now;
+    if (!fileChanged() && !retry_) return value_;
+    RunControl::StopAt read;
+    try
+    {
+        read = RunControl::readStopAt(Dictionary::fromFile(file_));
+    }
+    catch (const FatalError&)
+    {
+        // An editor may be half-way through writing the file: look again a second later.
+        if (retry_) throw;
+        retry_ = true;
+        return value_;
+    }
+    retry_ = false;
+    if (read != value_)
+        log_ << file_ << " changed: stopAt " << RunControl::stopAtWord(read) << "\n";
+    else
+        log_ << file_ << " changed: while the case runs only stopAt is re-read (still "
+             << RunControl::stopAtWord(read) << "); the other entries apply when it starts "
+             << "again (-restart)\n";
+    value_ = read;
+    return value_;
 }
 
 } // namespace sph::io

@@ -19,6 +19,16 @@
 //                                 //   failure); also one at the end of the run
 //   startFrom       startTime;    // startTime: from t = 0; latestTime: from the newest
 //                                 //   checkpoints/checkpoint_*.h5 if there is one, else from 0
+//   stopAt          endTime;      // endTime (default); writeNow: stop after the current step,
+//                                 //   writing its .vtp and a checkpoint; noWriteNow: stop
+//                                 //   after it without writing. Re-read while the case runs
+//                                 //   (the file is looked at once per wall-clock second; only
+//                                 //   this entry is), so 'stopAt writeNow;' ends a run cleanly
+//   writeFormat     binary;       // the .vtp data: binary (default: VTK's appended raw data)
+//                                 //   or ascii (readable numbers)
+//   writePrecision  8;            // ascii only: significant digits of the floating-point
+//                                 //   numbers, [1, 17] (default: every digit, round trip)
+//   (timePrecision is refused: the files are numbered, not named by their time)
 //   functions       { ... }       // function objects run beside the time loop (probes,
 //                                 //   fieldMinMax, the monitors): see
 //                                 //   functionObjects/FunctionObject.hpp
@@ -28,7 +38,9 @@
 
 #include "sph/io/Dictionary.hpp"
 
+#include <chrono>
 #include <memory>
+#include <ostream>
 #include <string>
 
 namespace sph::io
@@ -69,6 +81,21 @@ struct RunControl
         LatestTime
     };
     StartFrom startFrom = StartFrom::StartTime;
+
+    enum class StopAt
+    {
+        EndTime,
+        WriteNow,
+        NoWriteNow
+    };
+    StopAt stopAt = StopAt::EndTime;
+    // The entry's word: endTime, writeNow, noWriteNow.
+    static const char* stopAtWord(StopAt s);
+    // 'stopAt' of a controlDict (endTime when absent); FatalError for another word.
+    static StopAt readStopAt(const Dictionary& controlDict);
+
+    bool asciiOutput = false;  // writeFormat ascii
+    int writePrecision = 0;    // ascii: significant digits; 0 = all (round trip)
     bool restartRequired = false;  // -restart: a checkpoint must exist
     std::string restartFile;        // -restartFrom FILE
     std::string fileName;           // the controlDict read (for messages)
@@ -76,6 +103,41 @@ struct RunControl
     std::shared_ptr<const Dictionary> functions;
 
     static RunControl read(const Dictionary& controlDict, const std::string& programName);
+};
+
+// 'stopAt' of a running case's controlDict: poll() after every step returns its current value,
+// re-reading the file when it has changed, at most once per 'interval' of wall-clock time (a
+// stat() a second; the dictionary is parsed only after an edit). A changed file with an invalid
+// stopAt, or one that no longer parses, is a FatalError naming file, line and key (when it is
+// so at two looks in a row: an editor may be half-way through writing it). Edits of
+// the other entries are noted in 'log' once per change: they apply at the next start.
+class StopAtWatch
+{
+public:
+    using Clock = std::chrono::steady_clock;
+
+    StopAtWatch(const RunControl& control, std::ostream& log,
+                Clock::duration interval = std::chrono::seconds(1));
+    RunControl::StopAt poll(Clock::time_point now = Clock::now());
+
+private:
+    bool fileChanged();
+
+    std::string file_;
+    std::ostream& log_;
+    RunControl::StopAt value_;
+    Clock::duration interval_;
+    Clock::time_point lastLook_;
+    struct FileStamp
+    {
+        long long inode = -1, modified = 0, changed = 0, size = -1;  // times in ns
+        bool operator==(const FileStamp& o) const
+        {
+            return inode == o.inode && modified == o.modified && changed == o.changed &&
+                   size == o.size;
+        }
+    } stamp_;  // the file when last read
+    bool retry_ = false;  // the last look found the file unreadable
 };
 
 } // namespace sph::io

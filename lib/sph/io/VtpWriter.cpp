@@ -12,9 +12,12 @@
 #include <vtkPolyData.h>
 #include <vtkXMLPolyDataWriter.h>
 
+#include <algorithm>
 #include <cerrno>
+#include <cmath>
 #include <csignal>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <iomanip>
 #include <sstream>
@@ -34,6 +37,29 @@ fs::path temporaryFor(const fs::path& path)
                                  std::to_string(static_cast<long>(::getpid())));
 }
 
+// 'v' rounded to 'digits' significant decimal digits (0: unchanged). VTK writes ASCII doubles
+// with the fewest digits that read back as the same double, so a rounded value is written with
+// at most 'digits' digits.
+double roundToDigits(double v, int digits)
+{
+    if (digits <= 0 || !std::isfinite(v)) return v;
+    char b[40];
+    std::snprintf(b, sizeof b, "%.*e", digits - 1, v);
+    return std::strtod(b, nullptr);
+}
+
+// The number NNNNNN of a listed file ".../<name>_NNNNNN.vtp", or -1.
+long fileNumber(const std::string& file)
+{
+    const auto dot = file.rfind(".vtp");
+    const auto bar = file.rfind('_', dot);
+    if (dot == std::string::npos || bar == std::string::npos || dot == bar + 1) return -1;
+    const std::string digits = file.substr(bar + 1, dot - bar - 1);
+    if (digits.find_first_not_of("0123456789") != std::string::npos || digits.size() > 9)
+        return -1;
+    return std::stol(digits);
+}
+
 void renameInto(const fs::path& tmp, const fs::path& path)
 {
     std::error_code ec;
@@ -44,8 +70,8 @@ void renameInto(const fs::path& tmp, const fs::path& path)
 }
 } // namespace
 
-VtpWriter::VtpWriter(fs::path caseDir, std::string caseName)
-    : caseDir_(std::move(caseDir)), caseName_(std::move(caseName))
+VtpWriter::VtpWriter(fs::path caseDir, std::string caseName, VtpFormat format)
+    : caseDir_(std::move(caseDir)), caseName_(std::move(caseName)), format_(format)
 {
     std::error_code ec;
     fs::create_directories(caseDir_ / "VTK", ec);
@@ -121,19 +147,21 @@ void VtpWriter::write(const ParticleSet<Dim>& ps, double time,
     id->SetNumberOfTuples(n);
     vtkNew<vtkCellArray> verts;
 
+    const int digits = format_.ascii ? format_.precision : 0;
+    const auto r = [digits](double v) { return roundToDigits(v, digits); };
     for (vtkIdType i = 0; i < n; ++i)
     {
         double xyz[3] = {0, 0, 0}, uvw[3] = {0, 0, 0};
         for (int a = 0; a < Dim; ++a)
         {
-            xyz[a] = ps.x[i][a];
-            uvw[a] = ps.v[i][a];
+            xyz[a] = r(ps.x[i][a]);
+            uvw[a] = r(ps.v[i][a]);
         }
         points->SetPoint(i, xyz);
         U->SetTuple(i, uvw);
-        p->SetValue(i, ps.p[i]);
-        rho->SetValue(i, ps.rho[i]);
-        m->SetValue(i, ps.m[i]);
+        p->SetValue(i, r(ps.p[i]));
+        rho->SetValue(i, r(ps.rho[i]));
+        m->SetValue(i, r(ps.m[i]));
         type->SetValue(i, ps.type[i]);
         id->SetValue(i, ps.id[i]);
         verts->InsertNextCell(1, &i);
@@ -160,20 +188,25 @@ void VtpWriter::write(const ParticleSet<Dim>& ps, double time,
         a->SetNumberOfTuples(n);
         for (vtkIdType i = 0; i < n; ++i)
             for (int c = 0; c < e.components; ++c)
-                a->SetComponent(i, c, e.values[i * e.components + c]);
+                a->SetComponent(i, c, r(e.values[i * e.components + c]));
         pd->AddArray(a);
     }
 
     std::ostringstream name;
-    name << caseName_ << "_" << std::setw(6) << std::setfill('0') << written_.size() << ".vtp";
+    name << caseName_ << "_" << std::setw(6) << std::setfill('0') << nextNumber_ << ".vtp";
     const fs::path path = caseDir_ / "VTK" / name.str();
     const fs::path tmp = temporaryFor(path);
 
     vtkNew<vtkXMLPolyDataWriter> writer;
     writer->SetFileName(tmp.string().c_str());
     writer->SetInputData(poly);
-    writer->SetDataModeToAppended();
-    writer->EncodeAppendedDataOff();
+    if (format_.ascii)
+        writer->SetDataModeToAscii();
+    else
+    {
+        writer->SetDataModeToAppended();
+        writer->EncodeAppendedDataOff();
+    }
     // A failure is reported below, as a FatalError; VTK's own error print would only repeat it.
     const int warnings = vtkObject::GetGlobalWarningDisplay();
     vtkObject::SetGlobalWarningDisplay(0);
@@ -189,12 +222,16 @@ void VtpWriter::write(const ParticleSet<Dim>& ps, double time,
     renameInto(tmp, path);
 
     written_.emplace_back(time, "VTK/" + name.str());
+    ++nextNumber_;
     writePvd();
 }
 
 void VtpWriter::resume(std::vector<std::pair<double, std::string>> written)
 {
     written_ = std::move(written);
+    nextNumber_ = written_.size();
+    for (const auto& entry : written_)
+        nextNumber_ = std::max(nextNumber_, static_cast<std::size_t>(fileNumber(entry.second) + 1));
     writePvd();
 }
 

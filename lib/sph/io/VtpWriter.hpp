@@ -5,6 +5,10 @@
 // id, plus any extra scalar arrays a scene adds.
 // Ghost particles are not written.
 //
+// The data are VTK's appended raw binary by default; VtpFormat::ascii writes readable numbers
+// (controlDict 'writeFormat ascii;'), with 'precision' significant digits ('writePrecision';
+// 0: every digit, so that the values read back are the doubles written).
+//
 // Every file is written to a temporary name and renamed into place, so an interrupted run
 // never leaves a half-written .vtp or .pvd; the .pvd lists only files that are complete.
 #pragma once
@@ -28,10 +32,19 @@ struct PointArray
     std::vector<double> values; // realCount * components values
 };
 
+// How the .vtp data are written (RunControl: writeFormat, writePrecision).
+struct VtpFormat
+{
+    bool ascii = false;
+    int precision = 0;  // ascii: significant digits of floating-point numbers, 0 = all
+};
+
 class VtpWriter
 {
 public:
-    VtpWriter(std::filesystem::path caseDir, std::string caseName);
+    VtpWriter(std::filesystem::path caseDir, std::string caseName, VtpFormat format = {});
+
+    const VtpFormat& format() const { return format_; }
 
     template <int Dim>
     void write(const ParticleSet<Dim>& ps, double time, const std::vector<PointArray>& extra = {});
@@ -40,7 +53,7 @@ public:
     const std::vector<std::pair<double, std::string>>& written() const { return written_; }
 
     // Continue a series after a restart: these files were written before (the .pvd is rewritten
-    // to list exactly them; the next .vtp gets the next number).
+    // to list exactly them; the next .vtp gets the number after the highest of theirs).
     void resume(std::vector<std::pair<double, std::string>> written);
 
     // Write 'text' to 'path' atomically (temporary file in the same folder, then rename).
@@ -55,7 +68,9 @@ private:
 
     std::filesystem::path caseDir_;
     std::string caseName_;
+    VtpFormat format_;
     std::vector<std::pair<double, std::string>> written_;
+    std::size_t nextNumber_ = 0;  // of the next file, <case>_NNNNNN.vtp
 };
 
 } // namespace sph::io

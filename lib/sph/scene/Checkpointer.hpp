@@ -7,7 +7,8 @@
 //     deltaT, the write and checkpoint schedules), the .vtp list, the scene's own state
 //     (TimeLoop::saveState) and the integrator's.
 //   - Restoring: resumeFrom(checkpoint) puts all of it back, so the continued run is bit-identical
-//     to one that never stopped (re-sorting by cell resumes at the same steps); a fresh start
+//     to one that never stopped (re-sorting by cell resumes at the same steps); listed .vtp files
+//     that no longer exist are dropped from the .pvd, and the log names them; a fresh start
 //     removes an earlier run's checkpoints instead.
 //   - Stopping: SIGINT/SIGTERM during the loop are caught; the loop then ends with a checkpoint
 //     and an error saying how to continue.
@@ -123,10 +124,7 @@ public:
             log_ << "writeInterval changed since the checkpoint: next write at "
                  << at.writeIndex * control_.writeInterval << "\n";
         }
-        std::vector<std::pair<double, std::string>> written;
-        for (std::size_t k = 0; k < d.writtenFiles.size(); ++k)
-            written.emplace_back(d.writtenTimes[k], d.writtenFiles[k]);
-        writer_.resume(std::move(written));
+        writer_.resume(existingOutput(d));
         if constexpr (hasIntegratorState) integrator_.restoreState(scene_, {d.state, d.source});
         // The integrator's entries ('<scheme>.<field>') are its own; the rest is the scene's.
         io::StateMap sceneState;
@@ -145,6 +143,34 @@ public:
         log_ << "Restarting from " << d.source << ": time " << RunLog::exact(at.time)
              << ", step " << at.step << ", " << d.particleCount << " particles\n";
         resume_.reset();
+    }
+
+    // The .vtp files the checkpoint lists that are still there (the .pvd of the continued run
+    // lists them and its own). The missing ones (removed since, e.g. by Allclean or by hand)
+    // are dropped, and the log names them: the run goes on, as an OpenFOAM run continues
+    // whatever time folders were deleted.
+    std::vector<std::pair<double, std::string>> existingOutput(const io::CheckpointData& d)
+    {
+        std::vector<std::pair<double, std::string>> kept;
+        std::vector<std::string> missing;
+        for (std::size_t k = 0; k < d.writtenFiles.size(); ++k)
+        {
+            std::error_code ec;
+            if (std::filesystem::is_regular_file(caseDir_ / d.writtenFiles[k], ec))
+                kept.emplace_back(d.writtenTimes[k], d.writtenFiles[k]);
+            else
+                missing.push_back(d.writtenFiles[k] + " (time " +
+                                  RunLog::exact(d.writtenTimes[k]) + ")");
+        }
+        if (!missing.empty())
+        {
+            log_ << "--> sphSuite Warning: " << missing.size() << " of the "
+                 << d.writtenFiles.size() << " .vtp files listed in " << d.source
+                 << " are missing; dropped from the .pvd:";
+            for (const auto& m : missing) log_ << "\n    " << m;
+            log_ << "\n";
+        }
+        return kept;
     }
 
     // The time loop starts: clockTime cadence counts from here.
@@ -185,10 +211,16 @@ public:
         return file;
     }
 
+    // The checkpoint of 'at' unless this step has one already.
+    void writeUnlessDone(const RunPosition& at)
+    {
+        if (lastCheckpointStep_ != at.step) write(at);
+    }
+
     // The run ends: a last checkpoint unless periodic ones are off or this step has one.
     void atEnd(const RunPosition& at)
     {
-        if (control_.checkpointInterval > 0 && lastCheckpointStep_ != at.step) write(at);
+        if (control_.checkpointInterval > 0) writeUnlessDone(at);
     }
 
     // The checkpoint of the current state.
@@ -252,6 +284,18 @@ public:
                          file.string() + "; continue the run with -restart.");
     }
 
+    // The running case's controlDict was edited into an error ('error', naming file, line and
+    // key): the checkpoint of 'at', then the error with how to continue.
+    [[noreturn]] void stopForBadEdit(const RunPosition& at, const FatalError& error)
+    {
+        const auto file = write(at);
+        throw FatalError(error.file(), error.line(), error.key(),
+                         error.reason() + "\n    (an edit of the running case) The run stopped "
+                         "after step " + std::to_string(at.step) + ", time " +
+                         RunLog::exact(at.time) + "; the state is in the checkpoint " +
+                         file.string() + ": correct the entry and continue with -restart.");
+    }
+
     // The state at 'at', before the step about to be taken, for a blow-up.
     void keepLastGood(const RunPosition& at)
     {
@@ -281,7 +325,7 @@ public:
         const Real goodTime = lastGood_.at.time;
         try
         {
-            io::VtpWriter dump(caseDir_, "blowUp");
+            io::VtpWriter dump(caseDir_, "blowUp", writer_.format());
             dump.write(lastGood_.particles, goodTime);
             if (failedStepTaken) dump.write(scene_.particles(), at.time);
             look += "\n    To look: open " + (caseDir_ / "blowUp.pvd").string() + " in ParaView: " +

@@ -4,7 +4,9 @@
 // call the scene's hooks, write .vtp/.pvd on the write schedule (writeControl
 // adjustableRunTime: every writeInterval seconds, exactly; timeStep: every writeInterval
 // steps), and stop at endTime, when stopRequested answers, or on a blow-up (the dt collapsing
-// below its floor, or the BlowUpGuard failing). The checkpoints, the restart, the stop signals
+// below its floor, or the BlowUpGuard failing), or when system/controlDict is edited to 'stopAt
+// writeNow;' (the step's .vtp and a checkpoint are written) or 'stopAt noWriteNow;' (nothing is;
+// io::StopAtWatch re-reads the entry). The checkpoints, the restart, the stop signals
 // and the blow-up dumps are the Checkpointer's; the progress lines the RunLog's:
 //
 //   Time = 2  step 1000  deltaT = 0.002 (viscous)  800 particles  12.5% done  ETA 7 s
@@ -65,7 +67,7 @@ public:
              BlowUpGuard<Dim> guard, io::VtpWriter& writer, std::filesystem::path caseDir,
              std::ostream& log)
         : scene_(scene), control_(control), limits_(limits), guard_(guard), writer_(writer),
-          log_(log, control.endTime),
+          log_(log, control.endTime), stopAtWatch_(control, log),
           checkpointer_(scene, integrator_, control, writer, std::move(caseDir), log, saveState,
                         restoreState)
     {
@@ -112,6 +114,7 @@ public:
         log_.startingLoop(at_.time);
 
         Real stableDt = 0;  // before shortening to a write time: what the log shows
+        io::RunControl::StopAt stopAt = io::RunControl::StopAt::EndTime;
         while (at_.time < endTime - eps)
         {
             checkpointer_.keepLastGood(at_);
@@ -159,13 +162,43 @@ public:
                 log_.stoppingEarly(at_.time, stopReason);
                 break;
             }
+            stopAt = pollStopAt();
+            if (stopAt != io::RunControl::StopAt::EndTime)
+            {
+                if (stopAt == io::RunControl::StopAt::WriteNow)
+                {
+                    if (!writeNow) write();
+                    checkpointer_.writeUnlessDone(at_);
+                }
+                log_.stoppingEarly(at_.time,
+                                   std::string("stopAt ") + io::RunControl::stopAtWord(stopAt) +
+                                       " in " + control_.fileName +
+                                       (stopAt == io::RunControl::StopAt::WriteNow
+                                            ? " (this time written: .vtp and checkpoint)"
+                                            : " (nothing written at this time)"));
+                break;
+            }
         }
         if (!log_.logged(at_.step)) logProgress(stableDt);
-        checkpointer_.atEnd(at_);
+        if (stopAt != io::RunControl::StopAt::NoWriteNow) checkpointer_.atEnd(at_);
         log_.end();
     }
 
 private:
+    // The controlDict's stopAt as it is now; an edit that makes it invalid stops the run with
+    // a checkpoint to continue from once it is fixed.
+    io::RunControl::StopAt pollStopAt()
+    {
+        try
+        {
+            return stopAtWatch_.poll();
+        }
+        catch (const FatalError& e)
+        {
+            checkpointer_.stopForBadEdit(at_, e);
+        }
+    }
+
     // The time-step collapse floor: minDeltaT, or by default half the stable dt at rest (the
     // acoustic limit halves when the fastest particle reaches the sound speed).
     Real deltaTFloor() const
@@ -262,6 +295,7 @@ private:
     BlowUpGuard<Dim> guard_;
     io::VtpWriter& writer_;
     RunLog log_;
+    io::StopAtWatch stopAtWatch_;
     Checkpointer<Scene, Integrator> checkpointer_;
     RunPosition at_;
     Real maxSpeed_ = 0;          // the fastest particle's speed at the last dt choice

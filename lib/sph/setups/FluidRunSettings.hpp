@@ -114,7 +114,8 @@ void runFluidScene(Scene& scene, const FluidRunSettings& settings, io::CaseFiles
     if (addFunctionObjects) addFunctionObjects(table);
     auto functions = table.create(settings.control.functions.get(), view, files.dir(),
                                   settings.resumeAfter(), &std::cout);
-    io::VtpWriter writer(files.dir(), files.name());
+    io::VtpWriter writer(files.dir(), files.name(),
+                         {settings.control.asciiOutput, settings.control.writePrecision});
     BlowUpGuard<2> guard(settings.densityBand[0] * settings.fluid.rho0,
                          settings.densityBand[1] * settings.fluid.rho0);
     guard.setDomain(scene.domain());

@@ -134,7 +134,8 @@ void runSolidScene(Scene& scene, const SolidRunSettings& settings, io::CaseFiles
     if (addFunctionObjects) addFunctionObjects(table);
     auto functions = table.create(settings.control.functions.get(), view, files.dir(),
                                   settings.resumeAfter(), &std::cout);
-    io::VtpWriter writer(files.dir(), files.name());
+    io::VtpWriter writer(files.dir(), files.name(),
+                         {settings.control.asciiOutput, settings.control.writePrecision});
     BlowUpGuard<2> guard(settings.densityBand[0] * settings.material.rho0,
                          settings.densityBand[1] * settings.material.rho0);
     TimeLoop<Scene, typename Model::Integrator> loop(scene, settings.control, limits, guard,

@@ -8,13 +8,16 @@
 //   postProcess()                      what is measured once the run has ended (a summary, a
 //                                      final sample).
 // A module without one of the stages does not compile (the call below names it). The frame around
-// them (command line, banner, a FatalError's message and exit status 1) is runApplication's.
+// them (command line, banner, a FatalError's message and exit status 1) is runApplication's; the
+// case folder is locked for the whole run (io::CaseLock: a second run of it is refused).
 #pragma once
 
 #include "sph/io/ArgList.hpp"
 #include "sph/io/CaseFiles.hpp"
+#include "sph/io/CaseLock.hpp"
 #include "sph/scene/Application.hpp"
 
+#include <iostream>
 #include <string>
 
 namespace sph::setups
@@ -26,6 +29,7 @@ int runModule(int argc, char** argv, const std::string& program, const std::stri
               const Extra&... extra)
 {
     return runApplication(argc, argv, program, description, [&](const io::ArgList& args) {
+        const io::CaseLock lock(args.caseDir(), program, std::cout);
         io::CaseFiles files(args.caseDir());
         Module module(files, program, args, extra...);
         module.setUp();
