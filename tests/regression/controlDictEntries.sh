@@ -63,7 +63,7 @@ startRun() # startRun NAME: in the background, until it is in its time loop
 {
     (cd "$work/$1" && exec "$bin/couetteSPH" > log 2>&1) &
     pid=$!
-    for _ in $(seq 200); do grep -q "^Time = " "$work/$1/log" 2> /dev/null && return; sleep 0.1; done
+    for _ in $(seq 300); do grep -q "^Time = " "$work/$1/log" 2> /dev/null && return; sleep 0.1; done
     fail "$1: the run did not start"
 }
 waitRun() # waitRun NAME: its exit status, failing after 30 s

@@ -68,11 +68,12 @@ echo "restart with 2 of 5 .vtp removed: both named in the log, the .pvd lists $(
 dir=$work/lock
 copyCase couette 16 "$dir"
 sph_set "$dir/system/controlDict" writeInterval 4
+sph_set "$dir/system/controlDict" logInterval 100
 startRun() # in the background; waits until it is in its time loop
 {
     (cd "$dir" && exec "$bin/couetteSPH" > "log.$1" 2>&1) &
     pid=$!
-    for _ in $(seq 100); do grep -q "^Time = " "$dir/log.$1" 2> /dev/null && return; sleep 0.1; done
+    for _ in $(seq 300); do grep -q "^Time = " "$dir/log.$1" 2> /dev/null && return; sleep 0.1; done
     fail "lock: the background run did not start (log.$1)"
 }
 startRun first
