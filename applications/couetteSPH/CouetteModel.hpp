@@ -15,24 +15,10 @@
 // No body force: it is not in this binary.
 #pragma once
 
-#include "modules/channelFlow/ChannelWalls.hpp"
+#include "modules/channelFlow/ChannelPhysics.hpp"
 #include "sph/scene/FluidScene.hpp"
-#include "sph/terms/ContinuityEquation.hpp"
-#include "sph/terms/DensityDiffusion.hpp"
-#include "sph/terms/MorrisViscosity.hpp"
-#include "sph/terms/PressureGradient.hpp"
-#include "sph/terms/TermList.hpp"
-#include "sph/terms/TransportVelocity.hpp"
-#include "sph/terms/XsphCorrection.hpp"
 
 struct CouetteModel
-    : sph::FluidModel<2,
-                      sph::terms::TermList<sph::terms::ContinuityEquation,
-                                           sph::terms::DensityDiffusion,
-                                           sph::terms::PressureGradient,
-                                           sph::terms::MorrisViscosity,
-                                           sph::terms::XsphCorrection,
-                                           sph::terms::TransportVelocity>,
-                      sph::modules::ChannelWalls>
+    : sph::FluidModel<2, sph::modules::ChannelTerms<>, sph::modules::ChannelWalls>
 {
 };

@@ -24,8 +24,7 @@ struct DamBreakModel
                                            sph::terms::MorrisViscosity,
                                            sph::terms::ArtificialViscosity,
                                            sph::terms::ArtificialStress,
-                                           sph::terms::XsphCorrection,
-                                           sph::terms::BodyForce<2>>,
+                                           sph::terms::XsphCorrection, sph::terms::BodyForce<2>>,
                       sph::boundary::BoundaryParticles<2>>
 {
 };
