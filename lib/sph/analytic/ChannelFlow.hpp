@@ -7,7 +7,9 @@
 // Poiseuille, body force F from t = 0:
 //   u(y,t) = F/(2 nu) y (L - y)
 //            - sum_{n>=0} 4 F L^2 / (nu pi^3 (2n+1)^3) sin((2n+1) pi y/L) exp(-(2n+1)^2 pi^2 nu t/L^2)
-// The series are summed until the exponential factor drops below 1e-17 (t > 0).
+// The series are summed until the exponential factor drops below 1e-17 (t > 0), at most 10^5
+// terms: at short times (nu t / L^2 ~ 1e-9) that many are needed, so the mode numbers and their
+// powers are floating point (n^2 and k^3 overflow an int from n = 46341 and k = 1291).
 #pragma once
 
 #include <cmath>
@@ -21,9 +23,10 @@ inline double couetteVelocity(double y, double t, double L, double U0, double nu
     const double decay = M_PI * M_PI * nu * t / (L * L);
     for (int n = 1; n < 100000; ++n)
     {
-        const double e = std::exp(-n * n * decay);
+        const double dn = n;
+        const double e = std::exp(-dn * dn * decay);
         if (e < 1e-17 && n > 2) break;
-        u += 2.0 * U0 * ((n % 2) ? -1.0 : 1.0) / (n * M_PI) * std::sin(n * M_PI * y / L) * e;
+        u += 2.0 * U0 * ((n % 2) ? -1.0 : 1.0) / (dn * M_PI) * std::sin(dn * M_PI * y / L) * e;
     }
     return u;
 }
@@ -34,7 +37,7 @@ inline double poiseuilleVelocity(double y, double t, double L, double F, double 
     const double decay = M_PI * M_PI * nu * t / (L * L);
     for (int n = 0; n < 100000; ++n)
     {
-        const int k = 2 * n + 1;
+        const double k = 2.0 * n + 1.0;
         const double e = std::exp(-k * k * decay);
         if (e < 1e-17 && n > 2) break;
         u -= 4.0 * F * L * L / (nu * M_PI * M_PI * M_PI * k * k * k) * std::sin(k * M_PI * y / L) *
