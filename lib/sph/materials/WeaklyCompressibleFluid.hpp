@@ -38,20 +38,24 @@ public:
 
     explicit WeaklyCompressibleFluid(const Eos& eos) : eos_(eos) {}
 
-    // Pressure from density. A wall particle can push but never pull: its pressure is not
-    // allowed below p0. Otherwise a wall layer that fluid drains away from (density below rho0
-    // by continuity) attracts the fluid and a film stays glued to the wall (seen in the dam
-    // break; DualSPHysics bounds its boundary density below by rho0 for the same reason).
+    // Pressure from density. A boundary particle (wall layer or, with 'interfaceDensity
+    // evolving', wall surface) can push but never pull: its pressure is not allowed below p0.
+    // Otherwise a wall layer that fluid drains away from (density below rho0 by continuity)
+    // attracts the fluid and a film stays glued to the wall (seen in the dam break; DualSPHysics
+    // bounds its boundary density below by rho0 for the same reason). A surface particle at its
+    // fixed rho0 has p0 either way.
     template <class Terms>
     void updateState(ParticleSet<Dim>& ps, const Terms&)
     {
         const std::size_t n = ps.realCount();
         const int wall = static_cast<int>(ParticleType::Wall);
+        const int surface = static_cast<int>(ParticleType::WallInterface);
 #pragma omp parallel for schedule(static)
         for (std::size_t i = 0; i < n; ++i)
         {
             const Real p = eos_.pressure(ps.rho[i]);
-            ps.p[i] = ps.type[i] == wall && !wallSuction_ ? std::max(p, eos_.p0()) : p;
+            const bool floored = (ps.type[i] == wall || ps.type[i] == surface) && !wallSuction_;
+            ps.p[i] = floored ? std::max(p, eos_.p0()) : p;
         }
     }
 
