@@ -5,7 +5,8 @@
 //   <case>/postProcessing/channelErrors.csv   time, regime, maxError, rmsError, tolerance, pass
 //   <case>/postProcessing/channelProfiles.csv time, y, u (layer mean), uExact
 // Errors are max and RMS over all fluid particles of |u - u_exact(y_i, t)| relative to the
-// reference speed (plate speed for Couette, steady centre-line speed for Poiseuille).
+// reference speed (plate speed for Couette, steady centre-line speed for Poiseuille), taken by
+// its magnitude: a plate or body force along -x is the mirror image of the flow along +x.
 // A time is 'steady' once the slowest analytic mode is below 1e-3 of the reference speed;
 // steady times are gated by -steadyTolerance, earlier ones by -transientTolerance.
 // 'wallStrain' (steady wall shear rate x t) says how far the particle lattice next to the walls
@@ -58,13 +59,13 @@ struct Flow
     }
     double referenceSpeed() const
     {
-        return couette ? drive : analytic::poiseuilleCentreSpeed(width, drive, nu);
+        return std::abs(couette ? drive : analytic::poiseuilleCentreSpeed(width, drive, nu));
     }
     // Shear rate at the walls in the steady state: the particle rows next to a wall slide past
     // each other by (rate x t) particle spacings, i.e. the lattice has been sheared by this strain.
     double wallShearRate() const
     {
-        return couette ? drive / width : drive * width / (2.0 * nu);
+        return std::abs(couette ? drive / width : drive * width / (2.0 * nu));
     }
     // Time after which the slowest mode is below 1e-3 of the reference speed.
     double steadyTime() const
@@ -85,7 +86,11 @@ Flow readFlow(io::CaseFiles& files)
     const auto& ch = files.dict("constant/channelProperties");
     f.width = ch.getPositive("width");
     f.dx = ch.getPositive("dx");
-    f.drive = f.couette ? ch.get<Vec<2>>("wallVelocity")[0] : ch.get<Vec<2>>("bodyForce")[0];
+    const char* driveKey = f.couette ? "wallVelocity" : "bodyForce";
+    f.drive = ch.get<Vec<2>>(driveKey)[0];
+    if (f.drive == 0)
+        ch.fatal(driveKey, "its x component is 0: no flow, so no reference speed to measure the "
+                           "error against");
     f.nu = files.dict("constant/transportProperties").getPositive("nu");
     return f;
 }
