@@ -10,9 +10,11 @@
 //                   summary's samples every 10 steps (whatever the bodies file's schedule);
 //   postProcess     the final state sampled; the summary logged and written to
 //                   postProcessing/ringSummary.csv:
-//   energyDriftBeforeContact   max |E - E0| / E0 while no pair of particles of different rings
-//                              is within 2h (sampled every 10 steps)
-//   energyLoss                 1 - E(end) / E0 (artificial viscosity's dissipation)
+//   energyBalanceError         max over every step of |E + W_AV - E0| / E0, E = kinetic +
+//                              elastic, W_AV the artificial viscosity's work so far (solidEnergy's
+//                              balance): what neither the motion, the strain nor the viscosity holds
+//   energyLoss                 1 - E(end) / E0
+//   viscousLoss                W_AV(end) / E0, the part of it the artificial viscosity dissipated
 //   momentumError              max |sum m v| / (M_ring v0) over the run (initially 0)
 //   angularMomentumError       max |sum m x x v| / (M_ring v0 R_outer)
 //   maxClusters0/1, minLargest0/1   worst integrity of each ring over the run
@@ -121,6 +123,8 @@ public:
         auto monitor = [&](Real t, long step, const functionObjects::SolidEnergy& e) {
             if (step == 0) E0_ = e.total();
             Eend_ = e.total();
+            Wend_ = e.viscousWork;
+            balanceErr_ = std::max(balanceErr_, std::abs(e.balance() - E0_) / E0_);
             lastStep_ = step;
             momentumErr_ = std::max(momentumErr_, e.momentum.norm() / p0);
             angularErr_ = std::max(angularErr_, std::abs(e.angularMomentum) / L0);
@@ -132,7 +136,6 @@ public:
                 if (contactStart_ < 0) contactStart_ = t;
                 contactEnd_ = t;
             }
-            if (contactStart_ < 0) drift_ = std::max(drift_, std::abs(e.total() - E0_) / E0_);
             worst();
         };
         setups::runSolidScene<Model>(
@@ -154,8 +157,9 @@ public:
         last_ = final.bodies;
         worst();
         const std::vector<std::pair<const char*, double>> figures{
-            {"energyDriftBeforeContact", drift_},
+            {"energyBalanceError", balanceErr_},
             {"energyLoss", 1.0 - Eend_ / E0_},
+            {"viscousLoss", Wend_ / E0_},
             {"momentumError", momentumErr_},
             {"angularMomentumError", angularErr_},
             {"maxClusters0", maxClusters_[0]},
@@ -188,7 +192,7 @@ private:
     // the whole run.
     std::vector<Real*> running()
     {
-        return {&E0_, &drift_, &momentumErr_, &angularErr_, &Eend_, &contactStart_, &contactEnd_,
+        return {&E0_, &balanceErr_, &Wend_, &momentumErr_, &angularErr_, &Eend_, &contactStart_, &contactEnd_,
                 &maxClusters_[0], &maxClusters_[1], &minLargest_[0], &minLargest_[1]};
     }
 
@@ -215,7 +219,7 @@ private:
     std::optional<BodySampler> sampler_;
     std::vector<BodyState> last_;
     long lastStep_ = -1;  // of the run's last state (this run's; the final sample's step)
-    Real E0_ = 0, drift_ = 0, momentumErr_ = 0, angularErr_ = 0, Eend_ = 0;
+    Real E0_ = 0, balanceErr_ = 0, Wend_ = 0, momentumErr_ = 0, angularErr_ = 0, Eend_ = 0;
     Real contactStart_ = -1, contactEnd_ = -1;  // contactStart >= 0: contact seen
     Real maxClusters_[2] = {0, 0}, minLargest_[2] = {1, 1};
 };

@@ -4,6 +4,14 @@
 //   volumetricEnergy   sum m c0^2 (ln(rho/rho0) + rho0/rho - 1)   (compression work of eq. 12)
 //   shearEnergy        sum m S:S / (4 mu rho)   (S:S with the plane-strain S_zz in 2D)
 //   elasticEnergy      their sum, the elastic strain energy;  totalEnergy = kinetic + elastic
+//   viscousPower       the rate at which the artificial viscosity (seed eqs. 16-17) removes
+//                      kinetic energy, -sum_i m_i v_i . (dv_i/dt)_AV
+//                      = 1/2 sum_ij m_i m_j Pi_ij v_ij . grad_i W_ij >= 0 (Monaghan 1992, §5)
+//   viscousWork        its time integral from t = 0 (trapezoidal rule over every step, whatever
+//                      the file's schedule): the energy the artificial viscosity has dissipated
+//   balance            totalEnergy + viscousWork: constant for a solid whose only loss is the
+//                      artificial viscosity (the artificial stress, XSPH and the time stepping
+//                      make up what it is not)
 //   momentumX, momentumY   sum m v (conserved to round-off by the antisymmetric pair terms)
 //   angularMomentum    sum m (x v_y - y v_x) about the origin
 //   maxSpeed, rhoMin, rhoMax, pMin, pMax, maxVonMises (sqrt(3/2 S:S))
@@ -12,6 +20,10 @@
 
 #include "sph/functionObjects/FunctionObject.hpp"
 #include "sph/io/CsvWriter.hpp"
+#include "sph/neighbour/PairLoop.hpp"
+#include "sph/terms/ArtificialViscosity.hpp"
+#include "sph/terms/PairGeometry.hpp"
+#include "sph/terms/Rates.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -29,9 +41,11 @@ struct SolidEnergy
     Real rhoMin = std::numeric_limits<Real>::max(), rhoMax = std::numeric_limits<Real>::lowest();
     Real pMin = std::numeric_limits<Real>::max(), pMax = std::numeric_limits<Real>::lowest();
     Real maxVonMises = 0;
+    Real viscousPower = 0, viscousWork = 0;  // filled in by ViscousWork
 
     Real elastic() const { return volumetric + shear; }
     Real total() const { return kinetic + elastic(); }
+    Real balance() const { return total() + viscousWork; }
 
     template <class Scene>
     static SolidEnergy of(const Scene& scene, Real shearModulus)
@@ -60,6 +74,82 @@ struct SolidEnergy
     }
 };
 
+// The power the artificial viscosity takes from the particles' motion in the scene's present
+// state, -sum_i m_i v_i . (dv_i/dt)_AV over the particles that move, by the scene's own term in
+// a pass of its own (the pair loop sums all terms into one acceleration); 0 for a Model without
+// the term or a case with it off. Each particle's share is summed in index order, so the figure
+// does not depend on the thread count.
+template <class Scene>
+Real artificialViscosityPower(const Scene& scene)
+{
+    constexpr int Dim = Scene::Dim;
+    using Terms = typename Scene::Terms;
+    if constexpr (!Terms::template has<terms::ArtificialViscosity>()) return 0;
+    else
+    {
+        const auto& viscosity = scene.terms().template get<terms::ArtificialViscosity>();
+        if (!viscosity.active()) return 0;
+        const auto& ps = scene.particles();
+        const auto f = scene.material().fieldView(ps);
+        const auto& kernel = scene.kernel();
+        CellList<Dim, 2> cells;
+        cells.build(ps.x, ps.size(), scene.domain(), kernel.support());
+        const Real support2 = kernel.support() * kernel.support();
+        std::vector<Real> share(ps.realCount(), 0.0);
+        forEachNeighbourhood(cells, ps.realCount(), [&](std::size_t i, const auto& near) {
+            if (!scene.movesParticle(i)) return;
+            terms::Rates<Dim> r;
+            terms::PairGeometry<Dim> g;
+            near.forEachWithin(ps.x.data(), scene.domain(), ps.x[i], support2,
+                               [&](std::size_t j, const Vec<Dim>& rij, Real r2) {
+                                   g.rij = rij;
+                                   g.r2 = r2;
+                                   g.r = std::sqrt(r2);
+                                   g.gradW = kernel.gradient(g.rij, g.r);
+                                   viscosity.pair(f, i, j, g, r);
+                               });
+            share[i] = -ps.m[i] * ps.v[i].dot(r.dvdt);
+        });
+        Real power = 0;
+        for (const Real p : share) power += p;
+        return power;
+    }
+}
+
+// The artificial viscosity's work since t = 0: the power after every step, integrated by the
+// trapezoidal rule; its running figures go into the checkpoint (state()/restore()).
+class ViscousWork
+{
+public:
+    template <class Scene>
+    void start(const Scene& scene)
+    {
+        power_ = artificialViscosityPower(scene);
+        work_ = 0;
+    }
+    template <class Scene>
+    void afterStep(const Scene& scene, Real dt)
+    {
+        const Real power = artificialViscosityPower(scene);
+        work_ += 0.5 * (power_ + power) * dt;
+        power_ = power;
+    }
+    void fill(SolidEnergy& e) const
+    {
+        e.viscousPower = power_;
+        e.viscousWork = work_;
+    }
+    std::vector<double> state() const { return {power_, work_}; }
+    void restore(const std::vector<double>& s)
+    {
+        power_ = s[0];
+        work_ = s[1];
+    }
+
+private:
+    Real power_ = 0, work_ = 0;
+};
+
 // The function object 'solidEnergy' (on by default in every solid application: an entry
 // 'solidEnergy { type solidEnergy; enabled no; }' switches it off, writeControl and
 // writeInterval thin it out). It writes postProcessing/<name>.csv, one file for the whole run: a
@@ -77,7 +167,7 @@ public:
                {"time", "step", "deltaT", "mass", "kineticEnergy", "volumetricEnergy",
                 "shearEnergy", "elasticEnergy", "totalEnergy", "momentumX", "momentumY",
                 "angularMomentum", "maxSpeed", "rhoMin", "rhoMax", "pMin", "pMax",
-                "maxVonMises"},
+                "maxVonMises", "viscousPower", "viscousWork", "balance"},
                c.resumeAfter),
           energies_(std::move(energies))
     {
@@ -85,7 +175,8 @@ public:
 
     std::string summary() const override
     {
-        return name() + " (solidEnergy): kinetic and elastic energy, momentum, ranges, " +
+        return name() + " (solidEnergy): kinetic and elastic energy, artificial-viscosity "
+                        "work, momentum, ranges, " +
                schedule().describe() + " -> " + csv_.path().string();
     }
 
@@ -96,7 +187,7 @@ protected:
         csv_.row({now.time, double(now.step), now.deltaT, e.mass, e.kinetic, e.volumetric,
                   e.shear, e.elastic(), e.total(), e.momentum[0], e.momentum[1],
                   e.angularMomentum, e.maxSpeed, e.rhoMin, e.rhoMax, e.pMin, e.pMax,
-                  e.maxVonMises});
+                  e.maxVonMises, e.viscousPower, e.viscousWork, e.balance()});
     }
 
 private:

@@ -118,8 +118,13 @@ void runSolidScene(Scene& scene, const SolidRunSettings& settings, io::CaseFiles
     const Real shearModulus = settings.material.shearModulus();
     long step = 0, energyStep = -1;
     functionObjects::SolidEnergy energy;
+    functionObjects::ViscousWork viscousWork;  // integrated every step, checkpointed
     const auto energies = [&]() {
-        if (energyStep != step) energy = functionObjects::SolidEnergy::of(scene, shearModulus);
+        if (energyStep != step)
+        {
+            energy = functionObjects::SolidEnergy::of(scene, shearModulus);
+            viscousWork.fill(energy);
+        }
         energyStep = step;
         return energy;
     };
@@ -142,6 +147,7 @@ void runSolidScene(Scene& scene, const SolidRunSettings& settings, io::CaseFiles
     if (settings.start) loop.resumeFrom(*settings.start);
     else
     {
+        viscousWork.start(scene);
         // The monitor files of a restarted run hold the initial rows already.
         functions.start({0.0, 0, 0.0});
         if (extraMonitor) extraMonitor(0.0, 0, energies());
@@ -149,6 +155,7 @@ void runSolidScene(Scene& scene, const SolidRunSettings& settings, io::CaseFiles
     loop.extraArrays = [&]() { return solidArrays(scene, bodyName); };
     loop.afterStep = [&](Real t, long s, Real dt) {
         step = s;
+        viscousWork.afterStep(scene, dt);
         functions.execute({t, s, dt});
         if (extraMonitor) extraMonitor(t, s, energies());
         if (s % settings.reorderInterval == 0) scene.sortByCell();
@@ -160,11 +167,13 @@ void runSolidScene(Scene& scene, const SolidRunSettings& settings, io::CaseFiles
     if (stop) loop.stopRequested = stop;
     loop.saveState = [&] {
         auto state = scene.saveState();
+        state["viscousWork"] = viscousWork.state();
         if (saveState) state.merge(saveState());
         return state;
     };
     loop.restoreState = [&](const io::CheckpointState& c) {
         scene.restoreState(c);
+        viscousWork.restore(c.get("viscousWork", 2));
         if (restoreState) restoreState(c);
     };
     loop.run();
