@@ -202,8 +202,10 @@ set_tests_properties(badInputs PROPERTIES LABELS regression)
 
 # Validation gates at the resolution the issue gates (40 particles across); the full
 # three-resolution studies are ./Allrun (validation/*/Allrun without arguments).
-add_test(NAME validation_couette COMMAND ${PROJECT_SOURCE_DIR}/validation/couette/Allrun 40)
-add_test(NAME validation_poiseuille COMMAND ${PROJECT_SOURCE_DIR}/validation/poiseuille/Allrun 40)
+# Couette and Poiseuille (ghost walls) also at 20 across: the two-resolution convergence gate of
+# validation/bin/channelStudy (observed order >= 1.2 while the near-wall lattice is unsheared).
+add_test(NAME validation_couette COMMAND ${PROJECT_SOURCE_DIR}/validation/couette/Allrun 20 40)
+add_test(NAME validation_poiseuille COMMAND ${PROJECT_SOURCE_DIR}/validation/poiseuille/Allrun "20 40")
 # ... and with the boundary-particle walls of tutorials/poiseuilleRe50 (the high-Re cure)
 add_test(NAME validation_poiseuilleBoundaryParticles
          COMMAND ${CMAKE_COMMAND} -E env WALLS=boundaryParticles OMP_NUM_THREADS=1
@@ -213,7 +215,8 @@ set_tests_properties(validation_couette validation_poiseuille validation_poiseui
 add_test(NAME validation_editedCases COMMAND ${PROJECT_SOURCE_DIR}/validation/editedCases/Allrun)
 set_tests_properties(validation_editedCases PROPERTIES
                      LABELS validation ENVIRONMENT "SPH_BIN=${CMAKE_BINARY_DIR}/bin" TIMEOUT 900)
-add_test(NAME validation_damBreak COMMAND ${PROJECT_SOURCE_DIR}/validation/damBreak/Allrun 50)
+# a/25 and a/50: the gate at a/50 and the front difference falling from a/25 to a/50
+add_test(NAME validation_damBreak COMMAND ${PROJECT_SOURCE_DIR}/validation/damBreak/Allrun 25 50)
 set_tests_properties(validation_damBreak PROPERTIES
                      LABELS validation ENVIRONMENT "SPH_BIN=${CMAKE_BINARY_DIR}/bin" TIMEOUT 1500)
 add_test(NAME validation_periodicHillWalls COMMAND ${PROJECT_SOURCE_DIR}/validation/periodicHill/checkWalls 10)
@@ -255,3 +258,14 @@ add_test(NAME example_dragChannel
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/examples/dragChannel.sh ${CMAKE_BINARY_DIR}
                  ${PROJECT_SOURCE_DIR}/tutorials/poiseuille ${SPH_TEST_WORK}/exampleDragChannel)
 set_tests_properties(example_dragChannel PROPERTIES LABELS smoke)
+
+# Gates that can fail (issue 16): every validation gate's check mode fed the committed figures
+# and wrong ones (tests/gates/gateChecks.sh), and channelCompare on a flow along -x
+# (tests/gates/channelCompareSign.sh); no solver runs.
+add_test(NAME gates_wrongFigures
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/gates/gateChecks.sh ${PROJECT_SOURCE_DIR}
+                 ${SPH_TEST_WORK}/gateChecks)
+add_test(NAME gates_channelCompareSign
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/gates/channelCompareSign.sh ${CMAKE_BINARY_DIR}/bin
+                 ${PROJECT_SOURCE_DIR} ${SPH_TEST_WORK}/channelCompareSign)
+set_tests_properties(gates_wrongFigures gates_channelCompareSign PROPERTIES LABELS regression)

@@ -16,6 +16,7 @@
 set -u
 bin=$(realpath "$1") tutorials=$(realpath "$2") work=$(realpath -m "$3")
 export OMP_NUM_THREADS=1
+source "$(dirname "$0")/../../validation/bin/caseFunctions"  # sph_check
 fail=0
 failed=0  # failures so far in the current section
 bad() { echo "FAIL: $1"; fail=1; failed=1; }
@@ -84,7 +85,7 @@ worst=$(awk -F, -v L=4e-3 -v U0=1.25e-4 -v nu=1e-6 '
     END { if (rows < 20) print "rows=" rows; else printf "%.6f\n", w }' "$U")
 case $worst in
     rows=*) bad "U.csv has too few rows ($worst)" ;;
-    *) awk -v w="$worst" 'BEGIN { exit !(w <= 0.005) }' || bad "probe U_x deviates from analytic Couette by $worst U (> 0.005)" ;;
+    *) sph_check "probe U_x error / U0" "$worst" '<=' 0.005 > /dev/null || bad "probe U_x deviates from analytic Couette by $worst U (> 0.005)" ;;
 esac
 ok "probe U_x against the analytic Couette start-up: largest error $worst U (tolerance 0.005)"
 # The last row is the final state (end() writes it): t = 2.
@@ -111,7 +112,7 @@ sed -i 's/^endTime .*/endTime 3;/' system/controlDict
 R=postProcessing/midChannel/2/U.csv
 if [ -f "$R" ]; then
     first=$(awk -F, '/^[0-9]/ { print $1; exit }' "$R")
-    awk -v t="$first" 'BEGIN { exit !(t > 2) }' || bad "the restarted U.csv starts at t = $first, not after 2"
+    sph_check "first restarted probe time" "$first" '>' 2 > /dev/null || bad "the restarted U.csv starts at t = $first, not after 2"
     [ "$(tail -1 "$R" | cut -d, -f1)" = 3 ] || bad "the restarted U.csv does not end at 3"
     [ "$(head -3 "$R")" = "$(head -3 "$U")" ] || bad "the restarted U.csv has another header"
     [ "$(cut -d, -f1 postProcessing/minMax/2/fieldMinMax.csv | tail -n +2 | tr '\n' ' ')" = "3 " ] ||
