@@ -11,8 +11,9 @@
 //   postProcess     the final state sampled; the summary logged and written to
 //                   postProcessing/ringSummary.csv:
 //   energyBalanceError         max over every step of |E + W_AV - E0| / E0, E = kinetic +
-//                              elastic, W_AV the artificial viscosity's work so far (solidEnergy's
-//                              balance): what neither the motion, the strain nor the viscosity holds
+//                              elastic, W_AV the artificial viscosity's work so far
+//                              (solidEnergy's balance): what neither the motion, the strain nor
+//                              the viscosity holds
 //   energyLoss                 1 - E(end) / E0
 //   viscousLoss                W_AV(end) / E0, the part of it the artificial viscosity dissipated
 //   momentumError              max |sum m v| / (M_ring v0) over the run (initially 0)
@@ -192,7 +193,8 @@ private:
     // the whole run.
     std::vector<Real*> running()
     {
-        return {&E0_, &balanceErr_, &Wend_, &momentumErr_, &angularErr_, &Eend_, &contactStart_, &contactEnd_,
+        return {&E0_, &balanceErr_, &Wend_, &momentumErr_, &angularErr_, &Eend_, &contactStart_,
+                &contactEnd_,
                 &maxClusters_[0], &maxClusters_[1], &minLargest_[0], &minLargest_[1]};
     }
 

@@ -46,8 +46,8 @@ BOOST_AUTO_TEST_CASE(series_reach_their_steady_limit_through_the_first_mode)
     const double couette = U0 * y / L - 2.0 * U0 / M_PI * std::sin(M_PI * y / L) * std::exp(-decay);
     BOOST_TEST(std::abs(couetteVelocity(y, t, L, U0, nu) - couette) < 1e-9 * U0);
     const double steady = F / (2 * nu) * y * (L - y);
-    const double poiseuille =
-        steady - 4 * F * L * L / (nu * M_PI * M_PI * M_PI) * std::sin(M_PI * y / L) * std::exp(-decay);
+    const double firstMode = 4 * F * L * L / (nu * M_PI * M_PI * M_PI) * std::sin(M_PI * y / L);
+    const double poiseuille = steady - firstMode * std::exp(-decay);
     BOOST_TEST(std::abs(poiseuilleVelocity(y, t, L, F, nu) - poiseuille) < 1e-6 * steady);
     BOOST_TEST(poiseuilleCentreSpeed(L, F, nu) == F * L * L / (8 * nu));
 }

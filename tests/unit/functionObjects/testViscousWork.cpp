@@ -51,9 +51,9 @@ Domain<2> box() { return Domain<2>::box(Vec<2>::Zero(), Vec<2>(16 * dx, 16 * dx)
 
 FluidScene<ViscousModel> viscousCloud(double zeta1, double zeta2)
 {
+    const terms::ArtificialViscosity viscosity(zeta1, zeta2, c0, h);
     return FluidScene<ViscousModel>(cloud(), box(), kernels::CubicSpline<2>(h),
-                                    eos::Tait(rho0, c0, 7.0, 0.0),
-                                    ViscousModel::Terms(terms::ArtificialViscosity(zeta1, zeta2, c0, h)),
+                                    eos::Tait(rho0, c0, 7.0, 0.0), ViscousModel::Terms(viscosity),
                                     boundary::GhostWalls<2>(std::vector<boundary::PlaneWall<2>>{}));
 }
 } // namespace
