@@ -116,38 +116,56 @@ Real artificialViscosityPower(const Scene& scene)
     }
 }
 
-// The artificial viscosity's work since t = 0: the power after every step, integrated by the
-// trapezoidal rule; its running figures go into the checkpoint (state()/restore()).
+// The artificial viscosity's work since t = 0: the power, sampled every 'interval' steps,
+// integrated by the trapezoidal rule over the time between samples; its running figures go into
+// the checkpoint (state()/restore()). The power needs a neighbour pass of its own (with a cell
+// list of the new positions), a third of a predictor-corrector step: sampled every step it
+// slowed the solids by a quarter. The power changes on the time scale of the impact and of the
+// vibration, hundreds of steps or more, so sampling every 10 steps moves the work by far less
+// than the energy balance's tolerance (validation/ringCollision/README.md).
 class ViscousWork
 {
 public:
+    explicit ViscousWork(long interval = 1) : interval_(interval) {}
+
     template <class Scene>
     void start(const Scene& scene)
     {
         power_ = artificialViscosityPower(scene);
         work_ = 0;
+        pending_ = 0;
+        steps_ = 0;
     }
     template <class Scene>
     void afterStep(const Scene& scene, Real dt)
     {
+        pending_ += dt;
+        if (++steps_ % interval_ != 0) return;
         const Real power = artificialViscosityPower(scene);
-        work_ += 0.5 * (power_ + power) * dt;
+        work_ += 0.5 * (power_ + power) * pending_;
         power_ = power;
+        pending_ = 0;
     }
     void fill(SolidEnergy& e) const
     {
         e.viscousPower = power_;
         e.viscousWork = work_;
     }
-    std::vector<double> state() const { return {power_, work_}; }
+    // power, work, the time since the last sample and the steps counted (a restart samples at the
+    // same steps as the run it continues)
+    std::vector<double> state() const { return {power_, work_, pending_, double(steps_)}; }
     void restore(const std::vector<double>& s)
     {
         power_ = s[0];
         work_ = s[1];
+        pending_ = s[2];
+        steps_ = static_cast<long>(s[3]);
     }
 
 private:
-    Real power_ = 0, work_ = 0;
+    long interval_;
+    Real power_ = 0, work_ = 0, pending_ = 0;
+    long steps_ = 0;
 };
 
 // The function object 'solidEnergy' (on by default in every solid application: an entry

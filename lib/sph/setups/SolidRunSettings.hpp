@@ -131,7 +131,8 @@ void runSolidScene(Scene& scene, const SolidRunSettings& settings, io::CaseFiles
     const Real shearModulus = settings.material.shearModulus();
     long step = 0, energyStep = -1;
     functionObjects::SolidEnergy energy;
-    functionObjects::ViscousWork viscousWork;  // integrated every step, checkpointed
+    // the artificial viscosity's work, its power sampled every 10 steps (ViscousWork), checkpointed
+    functionObjects::ViscousWork viscousWork(10);
     const auto energies = [&]() {
         if (energyStep != step)
         {
@@ -187,7 +188,7 @@ void runSolidScene(Scene& scene, const SolidRunSettings& settings, io::CaseFiles
     };
     loop.restoreState = [&](const io::CheckpointState& c) {
         scene.restoreState(c);
-        viscousWork.restore(c.get("viscousWork", 2));
+        viscousWork.restore(c.get("viscousWork", 4));
         if (restoreState) restoreState(c);
     };
     loop.run();

@@ -103,3 +103,26 @@ BOOST_AUTO_TEST_CASE(the_work_is_the_trapezoidal_integral_of_the_power_and_resta
     work.afterStep(scene, 1e-4);
     BOOST_TEST(restored.state() == work.state());
 }
+
+// Sampled every 3 steps: nothing is added between samples, and at a sample the trapezoid spans
+// the three steps' time; a restart between samples continues at the same steps.
+BOOST_AUTO_TEST_CASE(a_sampled_power_integrates_over_the_steps_since_the_last_sample)
+{
+    auto scene = viscousCloud(1.0, 0.0);
+    const double p0 = functionObjects::artificialViscosityPower(scene);
+    BOOST_TEST(p0 != 0.0);
+    functionObjects::ViscousWork work(3);
+    work.start(scene);
+    functionObjects::SolidEnergy e;
+    work.afterStep(scene, 1e-4);
+    work.afterStep(scene, 2e-4);
+    work.fill(e);
+    BOOST_TEST(e.viscousWork == 0.0);
+    functionObjects::ViscousWork restored(3);
+    restored.restore(work.state());
+    work.afterStep(scene, 3e-4);
+    restored.afterStep(scene, 3e-4);
+    work.fill(e);
+    BOOST_TEST(std::abs(e.viscousWork - p0 * 6e-4) <= 1e-14 * std::abs(p0));
+    BOOST_TEST(restored.state() == work.state());
+}
