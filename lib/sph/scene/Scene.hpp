@@ -121,32 +121,31 @@ public:
                 rates_[i] = SceneRates{};
                 return;
             }
-            // The pair's geometry: r_ij, |r_ij|, grad_i W_ij and, where a term that is on needs
-            // it, W.
-            const auto geometry = [&](const Vec<Dim>& rij, Real r2, bool withW) SPH_LAMBDA_INLINE {
-                terms::PairGeometry<Dim> g;
-                g.rij = rij;
-                g.r2 = r2;
-                g.r = std::sqrt(r2);
-                g.gradW = kernel_.gradient(g.rij, g.r);
-                if constexpr (Terms::needsW)
-                    if (withW) g.W = kernel_.value(g.r);
-                return g;
-            };
-            if (sums == materials::PairSums::DensityOnly)
-            {
-                rates_[i] = near.sumWithin(
-                    f.x, domain_, f.x[i], support2, SceneRates{},
-                    [&](SceneRates& sum, std::size_t j, const Vec<Dim>& rij, Real r2)
-                        SPH_LAMBDA_INLINE {
-                            terms_.densityPair(f, i, j, geometry(rij, r2, false), sum);
-                        });
-                return;
-            }
+            const bool all = sums == materials::PairSums::All;
             SceneRates r = near.sumWithin(
                 f.x, domain_, f.x[i], support2, SceneRates{},
                 [&](SceneRates& sum, std::size_t j, const Vec<Dim>& rij, Real r2)
-                    SPH_LAMBDA_INLINE { terms_.pair(f, i, j, geometry(rij, r2, wantsW), sum); });
+                    SPH_LAMBDA_INLINE {
+                    // A particle that does not move sums only the terms that change its density.
+                    terms::PairGeometry<Dim> g;
+                    g.rij = rij;
+                    g.r2 = r2;
+                    g.r = std::sqrt(r2);
+                    g.gradW = kernel_.gradient(g.rij, g.r);
+                    if (!all)
+                    {
+                        terms_.densityPair(f, i, j, g, sum);
+                        return;
+                    }
+                    if constexpr (Terms::needsW)
+                        if (wantsW) g.W = kernel_.value(g.r);
+                    terms_.pair(f, i, j, g, sum);
+                });
+            if (!all)
+            {
+                rates_[i] = r;
+                return;
+            }
             terms_.particle(i, r);
             terms_.finish(f, i, r);
             rates_[i] = r;
