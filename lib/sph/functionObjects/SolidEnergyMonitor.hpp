@@ -98,16 +98,16 @@ Real artificialViscosityPower(const Scene& scene)
         std::vector<Real> share(ps.realCount(), 0.0);
         forEachNeighbourhood(cells, ps.realCount(), [&](std::size_t i, const auto& near) {
             if (!scene.movesParticle(i)) return;
-            terms::Rates<Dim> r;
-            terms::PairGeometry<Dim> g;
-            near.forEachWithin(ps.x.data(), scene.domain(), ps.x[i], support2,
-                               [&](std::size_t j, const Vec<Dim>& rij, Real r2) {
-                                   g.rij = rij;
-                                   g.r2 = r2;
-                                   g.r = std::sqrt(r2);
-                                   g.gradW = kernel.gradient(g.rij, g.r);
-                                   viscosity.pair(f, i, j, g, r);
-                               });
+            const terms::Rates<Dim> r = near.sumWithin(
+                ps.x.data(), scene.domain(), ps.x[i], support2, terms::Rates<Dim>{},
+                [&](terms::Rates<Dim>& sum, std::size_t j, const Vec<Dim>& rij, Real r2) {
+                    terms::PairGeometry<Dim> g;
+                    g.rij = rij;
+                    g.r2 = r2;
+                    g.r = std::sqrt(r2);
+                    g.gradW = kernel.gradient(g.rij, g.r);
+                    viscosity.pair(f, i, j, g, sum);
+                });
             share[i] = -ps.m[i] * ps.v[i].dot(r.dvdt);
         });
         Real power = 0;
