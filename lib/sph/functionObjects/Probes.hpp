@@ -14,9 +14,10 @@
 // 'particles all' sums the fluid and the boundary particles, 'particles fluid' the fluid alone.
 // A pressure gauge on a wall: the boundary particles carry the wall model's pressure (the
 // interface layer keeps rho0, so p0; the wall layers are floored at p0), which an 'all' probe
-// within 2h of the wall averages in and reads low. Place the gauge h in front of the face, as
-// DualSPHysics' CaseDambreak does for this experiment's sensors (the sensor positions moved h
-// into the fluid, its user guide, v4.0 2016, section 12.1), and sample 'particles fluid'.
+// within 2h of the wall averages in and reads low. Place the gauge in front of the face and
+// sample 'particles fluid', as DualSPHysics 5.0's CaseDambreak example does for this
+// experiment's sensors (CaseDambreak_PointsPressure_Correct.txt: 0.0221 m = 1.5 h in front of
+// the box face, fluid particles only, against _Incorrect.txt on the face).
 // A probe with no particle within the kernel support (a free surface has left it, a hole)
 // writes nan; the log says so the first time for each probe.
 #pragma once
