@@ -14,7 +14,7 @@ function(sph_application name)
 endfunction()
 
 foreach(app couetteSPH poiseuilleSPH damBreakSPH periodicHillSPH ringCollisionSPH oscillatingPlateSPH
-            fluidSPH)
+            fluidSPH solidSPH)
     if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${app}/${app}.cpp)
         sph_application(${app} ${app}/${app}.cpp)
     endif()
@@ -27,5 +27,5 @@ add_subdirectory(utilities)
 install(TARGETS sphModules EXPORT sphSuiteTargets)
 install(DIRECTORY modules DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.hpp")
 install(DIRECTORY couetteSPH poiseuilleSPH damBreakSPH periodicHillSPH ringCollisionSPH
-                  oscillatingPlateSPH fluidSPH
+                  oscillatingPlateSPH fluidSPH solidSPH
         DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*Model.hpp")

@@ -201,6 +201,8 @@ set_tests_properties(sphParticles PROPERTIES LABELS regression)
 
 # fluidSPH: the geometryDict dam break against damBreakSPH, 3D, restart, bad input, -parallel.
 add_subdirectory(fluidSPH)
+# solidSPH: the geometryDict rings against ringCollisionSPH, the 3D spheres, bad input.
+add_subdirectory(solidSPH)
 
 # Output integrity: SIGKILL at random moments never leaves a half-written .pvd/.vtp/CSV and the
 # continued run equals the uninterrupted one; a full disk; SIGTERM writes a checkpoint.

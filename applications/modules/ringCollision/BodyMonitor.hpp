@@ -1,7 +1,7 @@
 // BodyMonitor: the motion and integrity of each body of a solid scene (the two rings), the
 // function object ringBodies (below), one row per write in <case>/postProcessing/bodies.csv:
-//   per body b:  xb, yb          centre of mass
-//                Uxb, Uyb        velocity of the centre of mass
+//   per body b:  xb, yb          centre of mass (in 3D also zb)
+//                Uxb, Uyb        velocity of the centre of mass (in 3D also Uzb)
 //                clustersb       connected clusters of the body's particles, two particles being
 //                                connected when closer than 'linkDistance' (1.5 dx): 1 while the
 //                                body is intact; fracture or tensile clumping splits it (issue 5)
@@ -9,7 +9,8 @@
 //   minGap       smallest distance between particles of different bodies, capped at
 //                'contactRange' (the kernel support 2h: a value of 2h means the bodies do not
 //                interact; below it they are in contact)
-// Clusters by union-find over a cell list of cell size linkDistance (O(N)).
+// Clusters by union-find over a cell list of cell size linkDistance (O(N)). Written for 2 and 3
+// dimensions (the ...Of<Dim> templates; BodyState, BodyMonitor, ... are the 2D ones of the rings).
 #pragma once
 
 #include "sph/functionObjects/FunctionObject.hpp"
@@ -18,33 +19,40 @@
 #include "sph/neighbour/PairLoop.hpp"
 #include "sph/neighbour/Domain.hpp"
 #include "sph/particles/ParticleSet.hpp"
+#include "sph/setups/RunSettings.hpp"
 
 #include <algorithm>
 #include <limits>
+#include <memory>
 #include <numeric>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace sph::modules
 {
 
-struct BodyState
+template <int Dim>
+struct BodyStateOf
 {
-    Vec<2> centre = Vec<2>::Zero(), velocity = Vec<2>::Zero();
+    Vec<Dim> centre = Vec<Dim>::Zero(), velocity = Vec<Dim>::Zero();
     int clusters = 0;
     Real largestShare = 0;
 };
+using BodyState = BodyStateOf<2>;
 
-class BodyClusters
+template <int Dim>
+class BodyClustersOf
 {
 public:
     // Clusters per body (bodies 0 .. nBodies-1) and the smallest distance between bodies.
-    static std::vector<BodyState> measure(const ParticleSet<2>& ps, const std::vector<int>& body,
-                                          int nBodies, Real linkDistance, Real contactRange,
-                                          Real& minGap)
+    static std::vector<BodyStateOf<Dim>> measure(const ParticleSet<Dim>& ps,
+                                                 const std::vector<int>& body, int nBodies,
+                                                 Real linkDistance, Real contactRange,
+                                                 Real& minGap)
     {
         const std::size_t n = ps.realCount();
-        std::vector<BodyState> out(nBodies);
+        std::vector<BodyStateOf<Dim>> out(nBodies);
         std::vector<Real> mass(nBodies, 0.0);
         for (std::size_t i = 0; i < n; ++i)
         {
@@ -66,8 +74,8 @@ public:
             while (parent[a] != a) a = parent[a] = parent[parent[a]];
             return a;
         };
-        Domain<2> free;  // no periodic axes
-        CellList<2> cells;
+        Domain<Dim> free;  // no periodic axes
+        CellList<Dim> cells;
         const Real range = std::max(linkDistance, contactRange);
         cells.build(ps.x, n, free, range);
         const Real link2 = linkDistance * linkDistance, range2 = range * range;
@@ -108,49 +116,56 @@ public:
     }
 };
 
+using BodyClusters = BodyClustersOf<2>;
+
 // The bodies' state at one step, measured at most once a step (BodySampler) for the module's
 // summary and for every bodies file.
-struct BodySample
+template <int Dim>
+struct BodySampleOf
 {
-    std::vector<BodyState> bodies;
+    std::vector<BodyStateOf<Dim>> bodies;
     Real minGap = 0;
 };
+using BodySample = BodySampleOf<2>;
 
-class BodySampler
+template <int Dim>
+class BodySamplerOf
 {
 public:
-    BodySampler(const ParticleSet<2>& ps, const std::vector<int>& body, int nBodies,
-                Real linkDistance, Real contactRange)
+    BodySamplerOf(const ParticleSet<Dim>& ps, const std::vector<int>& body, int nBodies,
+                  Real linkDistance, Real contactRange)
         : ps_(ps), body_(body), nBodies_(nBodies), link_(linkDistance), contact_(contactRange)
     {
     }
     int bodies() const { return nBodies_; }
 
     // The state after 'step' (measured on the first call for that step).
-    const BodySample& at(long step)
+    const BodySampleOf<Dim>& at(long step)
     {
         if (step != step_)
-            sample_.bodies =
-                BodyClusters::measure(ps_, body_, nBodies_, link_, contact_, sample_.minGap);
+            sample_.bodies = BodyClustersOf<Dim>::measure(ps_, body_, nBodies_, link_, contact_,
+                                                          sample_.minGap);
         step_ = step;
         return sample_;
     }
 
 private:
-    const ParticleSet<2>& ps_;
+    const ParticleSet<Dim>& ps_;
     const std::vector<int>& body_;
     int nBodies_;
     Real link_, contact_;
     long step_ = -1;
-    BodySample sample_;
+    BodySampleOf<Dim> sample_;
 };
+using BodySampler = BodySamplerOf<2>;
 
 // The function object 'ringBodies' of ringCollisionSPH (its default entry 'bodies': every 10
 // steps, the initial and the final state, in <case>/postProcessing/<name>.csv, so bodies.csv).
 // The ring summary samples the bodies every 10 steps whatever this file's schedule, so a case
 // may change it or switch it off:
 //   functions { bodies { type ringBodies; writeInterval 1; } }   // or: enabled no;
-class BodyMonitor : public functionObjects::FunctionObject
+template <int Dim>
+class BodyMonitorOf : public functionObjects::FunctionObject
 {
 public:
     static std::vector<std::string> keys() { return {}; }
@@ -158,8 +173,8 @@ public:
     // keepRowsUpTo >= 0: a restart after the row of that time (later rows are dropped, see
     // CsvWriter; the module passes the last scheduled row's time from the checkpoint, so an
     // interrupted run's final row goes).
-    BodyMonitor(const functionObjects::FunctionObjectContext& c, BodySampler& sampler,
-                double keepRowsUpTo)
+    BodyMonitorOf(const functionObjects::FunctionObjectContext& c, BodySamplerOf<Dim>& sampler,
+                  double keepRowsUpTo)
         : FunctionObject(c, "timeStep", 10),
           csv_(c.caseDir / "postProcessing" / (c.name + ".csv"), columns(sampler.bodies()),
                keepRowsUpTo),
@@ -178,11 +193,14 @@ public:
 protected:
     void write(const functionObjects::RunState& now) override
     {
-        const BodySample& s = sampler_.at(now.step);
+        const BodySampleOf<Dim>& s = sampler_.at(now.step);
         std::vector<double> row{now.time};
         for (const auto& b : s.bodies)
-            row.insert(row.end(), {b.centre[0], b.centre[1], b.velocity[0], b.velocity[1],
-                                   double(b.clusters), b.largestShare});
+        {
+            for (int k = 0; k < Dim; ++k) row.push_back(b.centre[k]);
+            for (int k = 0; k < Dim; ++k) row.push_back(b.velocity[k]);
+            row.insert(row.end(), {double(b.clusters), b.largestShare});
+        }
         row.push_back(s.minGap);
         csv_.row(row);
         lastRowTime_ = now.time;
@@ -192,16 +210,63 @@ private:
     static std::vector<std::string> columns(int nBodies)
     {
         std::vector<std::string> c{"time"};
+        const std::vector<const char*> quantities =
+            Dim == 2 ? std::vector<const char*>{"x", "y", "Ux", "Uy", "clusters", "largest"}
+                     : std::vector<const char*>{"x", "y", "z", "Ux", "Uy", "Uz", "clusters",
+                                                "largest"};
         for (int b = 0; b < nBodies; ++b)
-            for (const char* q : {"x", "y", "Ux", "Uy", "clusters", "largest"})
-                c.push_back(q + std::to_string(b));
+            for (const char* q : quantities) c.push_back(q + std::to_string(b));
         c.push_back("minGap");
         return c;
     }
 
     io::CsvWriter csv_;
-    BodySampler& sampler_;
+    BodySamplerOf<Dim>& sampler_;
     double lastRowTime_ = -1;
+};
+using BodyMonitor = BodyMonitorOf<2>;
+
+// The bodies files of a run: the function-object type 'type' (ringBodies, solidBodies) and its
+// default entry 'bodies' added to the run's table, and the last row time of each file built, which
+// every checkpoint keeps (saveTo) so that a restart continues each file after its last scheduled
+// row (an interrupted run's final row is dropped).
+template <int Dim>
+class BodyFiles
+{
+public:
+    BodyFiles(std::string type, BodySamplerOf<Dim>& sampler, const setups::RunSettings& settings)
+        : type_(std::move(type)), sampler_(sampler), settings_(settings)
+    {
+    }
+
+    template <class Table>
+    void addTo(Table& table)
+    {
+        table.add(type_, BodyMonitorOf<Dim>::keys(),
+                  [this](const functionObjects::FunctionObjectContext& c, const auto&) {
+                      double keepRowsUpTo = c.resumeAfter;
+                      if (settings_.start && settings_.startState().has(key(c.name)))
+                          keepRowsUpTo = settings_.startState().get(key(c.name), 1)[0];
+                      auto monitor = std::make_unique<BodyMonitorOf<Dim>>(c, sampler_,
+                                                                          keepRowsUpTo);
+                      files_.push_back(monitor.get());
+                      return monitor;
+                  });
+        table.addDefault("bodies", type_);
+    }
+
+    void saveTo(io::StateMap& state) const
+    {
+        for (const BodyMonitorOf<Dim>* f : files_) state[key(f->name())] = {f->lastRowTime()};
+    }
+
+private:
+    static std::string key(const std::string& name) { return "bodiesLastRow_" + name; }
+
+    std::string type_;
+    BodySamplerOf<Dim>& sampler_;
+    const setups::RunSettings& settings_;
+    std::vector<const BodyMonitorOf<Dim>*> files_;
 };
 
 } // namespace sph::modules

@@ -101,24 +101,11 @@ public:
     {
         auto& scene = *scene_;
         sampler_.emplace(scene.particles(), scene.body(), 2, 1.5 * dx_, contact_);
-        // The bodies files (ringBodies entries) built for this run, whose last row times go into
-        // every checkpoint: a restart continues each file after its last scheduled row (an
-        // interrupted run's final row is dropped).
-        std::vector<const BodyMonitor*> bodyFiles;
-        const auto lastRowKey = [](const std::string& name) { return "bodiesLastRow_" + name; };
+        // The bodies files (ringBodies entries), their last row times in every checkpoint.
+        BodyFiles<2> bodyFiles("ringBodies", *sampler_, settings_);
         using Scene = SolidScene<Model>;
         const auto addMonitors = [&](functionObjects::FunctionObjectTableOf<Scene>& table) {
-            table.add("ringBodies", BodyMonitor::keys(),
-                      [&](const functionObjects::FunctionObjectContext& c,
-                          const functionObjects::SceneViewOf<Scene>&) {
-                          double keepRowsUpTo = c.resumeAfter;
-                          if (settings_.start && settings_.startState().has(lastRowKey(c.name)))
-                              keepRowsUpTo = settings_.startState().get(lastRowKey(c.name), 1)[0];
-                          auto monitor = std::make_unique<BodyMonitor>(c, *sampler_, keepRowsUpTo);
-                          bodyFiles.push_back(monitor.get());
-                          return monitor;
-                      });
-            table.addDefault("bodies", "ringBodies");
+            bodyFiles.addTo(table);
         };
         const Real p0 = ringMass_ * speed_, L0 = p0 * rings_.outerRadius;
         auto monitor = [&](Real t, long step, const functionObjects::SolidEnergy& e) {
@@ -143,8 +130,7 @@ public:
             scene, settings_, files_, limits_, "ringId", monitor, {},
             [&] {
                 io::StateMap state{{"ringMonitor", io::packScalars(running())}};
-                for (const BodyMonitor* f : bodyFiles)
-                    state[lastRowKey(f->name())] = {f->lastRowTime()};
+                bodyFiles.saveTo(state);
                 return state;
             },
             [&](const io::CheckpointState& c) { c.unpackScalars("ringMonitor", running()); },

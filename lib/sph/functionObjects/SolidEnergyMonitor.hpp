@@ -12,8 +12,10 @@
 //   balance            totalEnergy + viscousWork: constant for a solid whose only loss is the
 //                      artificial viscosity (the artificial stress, XSPH and the time stepping
 //                      make up what it is not)
-//   momentumX, momentumY   sum m v (conserved to round-off by the antisymmetric pair terms)
-//   angularMomentum    sum m (x v_y - y v_x) about the origin
+//   momentumX, momentumY   sum m v (conserved to round-off by the antisymmetric pair terms);
+//                      in 3D also momentumZ
+//   angularMomentum    sum m (x v_y - y v_x) about the origin; in 3D the vector sum m x x v,
+//                      angularMomentumX, angularMomentumY, angularMomentumZ
 //   maxSpeed, rhoMin, rhoMax, pMin, pMax, maxVonMises (sqrt(3/2 S:S))
 // Fixed (clamp) particles count in the energies (their density and stress change) but have v = 0.
 #pragma once
@@ -30,14 +32,20 @@
 #include <filesystem>
 #include <functional>
 #include <limits>
+#include <type_traits>
 
 namespace sph::functionObjects
 {
 
-struct SolidEnergy
+// The balance in Dim dimensions; SolidEnergy is the 2D one of the plane scenes.
+template <int Dim>
+struct SolidEnergyOf
 {
-    Real mass = 0, kinetic = 0, volumetric = 0, shear = 0, angularMomentum = 0, maxSpeed = 0;
-    Vec<2> momentum = Vec<2>::Zero();
+    // about the origin: a scalar (the z component) in 2D, a vector in 3D
+    using Angular = std::conditional_t<Dim == 2, Real, Vec<3>>;
+    Real mass = 0, kinetic = 0, volumetric = 0, shear = 0, maxSpeed = 0;
+    Angular angularMomentum{};
+    Vec<Dim> momentum = Vec<Dim>::Zero();
     Real rhoMin = std::numeric_limits<Real>::max(), rhoMax = std::numeric_limits<Real>::lowest();
     Real pMin = std::numeric_limits<Real>::max(), pMax = std::numeric_limits<Real>::lowest();
     Real maxVonMises = 0;
@@ -48,21 +56,26 @@ struct SolidEnergy
     Real balance() const { return total() + viscousWork; }
 
     template <class Scene>
-    static SolidEnergy of(const Scene& scene, Real shearModulus)
+    static SolidEnergyOf of(const Scene& scene, Real shearModulus)
     {
-        SolidEnergy e;
+        static_assert(Scene::Dim == Dim, "the scene's dimension");
+        SolidEnergyOf e;
+        if constexpr (Dim == 3) e.angularMomentum = Vec<3>::Zero();
         const auto& ps = scene.particles();
         for (std::size_t i = 0; i < ps.realCount(); ++i)
         {
             const Real m = ps.m[i], rho = ps.rho[i];
-            const Vec<2>& v = ps.v[i];
+            const Vec<Dim>& v = ps.v[i];
             const Real ss = scene.deviatoricSquared(i);
             e.mass += m;
             e.kinetic += 0.5 * m * v.squaredNorm();
             e.volumetric += m * scene.eos().energyPerMass(rho);
             e.shear += m * ss / (4.0 * shearModulus * rho);
             e.momentum += m * v;
-            e.angularMomentum += m * (ps.x[i][0] * v[1] - ps.x[i][1] * v[0]);
+            if constexpr (Dim == 2)
+                e.angularMomentum += m * (ps.x[i][0] * v[1] - ps.x[i][1] * v[0]);
+            else
+                e.angularMomentum += m * ps.x[i].cross(v);
             e.maxSpeed = std::max(e.maxSpeed, v.norm());
             e.rhoMin = std::min(e.rhoMin, rho);
             e.rhoMax = std::max(e.rhoMax, rho);
@@ -73,6 +86,7 @@ struct SolidEnergy
         return e;
     }
 };
+using SolidEnergy = SolidEnergyOf<2>;
 
 // The power the artificial viscosity takes from the particles' motion in the scene's present
 // state, -sum_i m_i v_i . (dv_i/dt)_AV over the particles that move, by the scene's own term in
@@ -146,7 +160,8 @@ public:
         power_ = power;
         pending_ = 0;
     }
-    void fill(SolidEnergy& e) const
+    template <int Dim>
+    void fill(SolidEnergyOf<Dim>& e) const
     {
         e.viscousPower = power_;
         e.viscousWork = work_;
@@ -174,19 +189,16 @@ private:
 // restart keeps the rows up to the restart time and appends (CsvWriter's resumeAfter). The
 // energies come from 'energies' (the run computes them once a step for this file and for the
 // application's own monitors).
+template <int Dim = 2>
 class SolidEnergyMonitor : public FunctionObject
 {
 public:
     static std::vector<std::string> keys() { return {}; }
 
-    SolidEnergyMonitor(const FunctionObjectContext& c, std::function<SolidEnergy()> energies)
+    SolidEnergyMonitor(const FunctionObjectContext& c,
+                       std::function<SolidEnergyOf<Dim>()> energies)
         : FunctionObject(c),
-          csv_(c.caseDir / "postProcessing" / (c.name + ".csv"),
-               {"time", "step", "deltaT", "mass", "kineticEnergy", "volumetricEnergy",
-                "shearEnergy", "elasticEnergy", "totalEnergy", "momentumX", "momentumY",
-                "angularMomentum", "maxSpeed", "rhoMin", "rhoMax", "pMin", "pMax",
-                "maxVonMises", "viscousPower", "viscousWork", "balance"},
-               c.resumeAfter),
+          csv_(c.caseDir / "postProcessing" / (c.name + ".csv"), columns(), c.resumeAfter),
           energies_(std::move(energies))
     {
     }
@@ -201,16 +213,35 @@ public:
 protected:
     void write(const RunState& now) override
     {
-        const SolidEnergy e = energies_();
-        csv_.row({now.time, double(now.step), now.deltaT, e.mass, e.kinetic, e.volumetric,
-                  e.shear, e.elastic(), e.total(), e.momentum[0], e.momentum[1],
-                  e.angularMomentum, e.maxSpeed, e.rhoMin, e.rhoMax, e.pMin, e.pMax,
-                  e.maxVonMises, e.viscousPower, e.viscousWork, e.balance()});
+        const SolidEnergyOf<Dim> e = energies_();
+        std::vector<double> row{now.time, double(now.step), now.deltaT, e.mass, e.kinetic,
+                                e.volumetric, e.shear, e.elastic(), e.total()};
+        for (int k = 0; k < Dim; ++k) row.push_back(e.momentum[k]);
+        if constexpr (Dim == 2) row.push_back(e.angularMomentum);
+        else
+            for (int k = 0; k < 3; ++k) row.push_back(e.angularMomentum[k]);
+        row.insert(row.end(), {e.maxSpeed, e.rhoMin, e.rhoMax, e.pMin, e.pMax, e.maxVonMises,
+                               e.viscousPower, e.viscousWork, e.balance()});
+        csv_.row(row);
     }
 
 private:
+    static std::vector<std::string> columns()
+    {
+        std::vector<std::string> c{"time", "step", "deltaT", "mass", "kineticEnergy",
+                                   "volumetricEnergy", "shearEnergy", "elasticEnergy",
+                                   "totalEnergy", "momentumX", "momentumY"};
+        if constexpr (Dim == 2) c.push_back("angularMomentum");
+        else
+            c.insert(c.end(), {"momentumZ", "angularMomentumX", "angularMomentumY",
+                               "angularMomentumZ"});
+        c.insert(c.end(), {"maxSpeed", "rhoMin", "rhoMax", "pMin", "pMax", "maxVonMises",
+                           "viscousPower", "viscousWork", "balance"});
+        return c;
+    }
+
     io::CsvWriter csv_;
-    std::function<SolidEnergy()> energies_;
+    std::function<SolidEnergyOf<Dim>()> energies_;
 };
 
 } // namespace sph::functionObjects

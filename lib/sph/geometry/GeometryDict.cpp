@@ -21,7 +21,7 @@ namespace fs = std::filesystem;
 using io::Dictionary;
 
 const std::vector<std::string> shapes3D = {"box", "cylinder", "sphere", "stl"};
-const std::vector<std::string> shapes2D = {"rectangle", "circle", "polygon"};
+const std::vector<std::string> shapes2D = {"rectangle", "circle", "annulus", "polygon"};
 const std::vector<std::string> booleans = {"union", "subtract"};
 
 std::vector<std::string> allShapes()
@@ -140,6 +140,15 @@ ShapePtr<Dim> readShape(const Dictionary& parent, const std::string& key, const 
     }
     if constexpr (Dim == 2)
     {
+        if (key == "annulus")
+        {
+            s.allowKeys({"centre", "innerRadius", "outerRadius"});
+            const Real inner = s.getPositive("innerRadius"), outer = s.getPositive("outerRadius");
+            if (!(outer > inner))
+                s.fatal("outerRadius", "outerRadius " + str(outer) + " must exceed innerRadius " +
+                                           str(inner));
+            return std::make_unique<AnnulusShape>(s.get<Vec<2>>("centre"), inner, outer);
+        }
         if (key == "polygon")
         {
             s.allowKeys({"points"});
@@ -178,16 +187,23 @@ struct Region
     bool hydrostatic = false;
     Vec<Dim> gravity = Vec<Dim>::Zero();
     Real freeSurface = 0;
+    bool fixed = false;       // a solid's clamp: ParticleType::SolidFixed
+    bool concentric = false;  // 'lattice concentric': an annulus filled in rings (2D)
+    Vec<Dim> centre = Vec<Dim>::Zero();
+    Real innerRadius = 0;
+    int rings = 0;
 };
 
 template <int Dim>
-Region<Dim> readRegion(const Dictionary& regions, const std::string& name, const fs::path& caseDir)
+Region<Dim> readRegion(const Dictionary& regions, const std::string& name, const fs::path& caseDir,
+                       Real dx)
 {
     if (!regions.isDict(name))
         regions.fatal(name, "a region is a sub-dictionary: " + name +
                                 " { type fluid; box { ... } }");
     const Dictionary& d = regions.subDict(name);
-    std::vector<std::string> keys = {"type", "velocity", "layers", "hydrostatic"};
+    std::vector<std::string> keys = {"type", "velocity", "layers", "hydrostatic", "fixed",
+                                     "lattice"};
     const auto all = allShapes();
     keys.insert(keys.end(), all.begin(), all.end());
     d.allowKeys(keys);
@@ -208,6 +224,33 @@ Region<Dim> readRegion(const Dictionary& regions, const std::string& name, const
         if (r.type != "wall") d.fatal("layers", "layers is a wall region's key");
         r.layers = d.get<int>("layers");
         if (r.layers < 0 || r.layers > 20) d.fatal("layers", "layers must be 0 to 20");
+    }
+    if (d.found("fixed"))
+    {
+        if (r.type != "solid") d.fatal("fixed", "fixed is a solid region's key (a clamp)");
+        r.fixed = d.get<bool>("fixed");
+        if (r.fixed && d.found("velocity"))
+            d.fatal("velocity", "a fixed solid region is held at rest: it has no velocity");
+    }
+    if (d.found("lattice") && d.getWord("lattice", {"cartesian", "concentric"}) == "concentric")
+    {
+        if (r.type == "wall") d.fatal("lattice", "lattice concentric fills a fluid or solid region");
+        if (!d.found("annulus"))
+            d.fatal("lattice", "lattice concentric fills an annulus { } region (2D)");
+        if constexpr (Dim == 2)
+        {
+            const Dictionary& a = d.subDict("annulus");
+            r.concentric = true;
+            r.centre = a.get<Vec<2>>("centre");
+            r.innerRadius = a.getPositive("innerRadius");
+            const Real width = a.getPositive("outerRadius") - r.innerRadius;
+            const Real rings = width / dx;
+            r.rings = static_cast<int>(std::lround(rings));
+            if (r.rings < 1 || std::abs(rings - r.rings) > 1e-9 * rings)
+                a.fatal("outerRadius", "lattice concentric: outerRadius - innerRadius = " +
+                                           str(width) + " must be a whole number of dx = " +
+                                           str(dx) + " (it is " + str(rings) + " dx)");
+        }
     }
     if (d.found("hydrostatic"))
     {
@@ -240,6 +283,42 @@ std::uint64_t latticeKey(const std::array<long, Dim>& i)
     return key;
 }
 
+// 'lattice concentric' (2D annulus): rings of particles at radii innerRadius + (k + 1/2) dx,
+// k = 0 .. rings - 1, each of round(2 pi r / dx) equally spaced particles, every other ring
+// turned by half a spacing; a particle's volume is its share of its ring's annulus 2 pi r dx,
+// so the region's area is exact (the rings of Monaghan 2000 and ringCollisionSPH).
+template <int Dim>
+void addConcentric(const Region<Dim>& reg, int index, ParticleType type,
+                   GeneratedParticles<Dim>& g)
+{
+    if constexpr (Dim == 2)
+    {
+        const Real dx = g.dx;
+        std::size_t count = 0;
+        for (int k = 0; k < reg.rings; ++k)
+        {
+            const Real r = reg.innerRadius + (k + 0.5) * dx;
+            const int n = static_cast<int>(std::lround(2.0 * M_PI * r / dx));
+            const Real volume = 2.0 * M_PI * r * dx / n;
+            for (int a = 0; a < n; ++a)
+            {
+                const Real angle = 2.0 * M_PI * (a + 0.5 * (k % 2)) / n;
+                g.x.push_back(reg.centre + r * Vec<2>(std::cos(angle), std::sin(angle)));
+                g.v.push_back(reg.velocity);
+                g.type.push_back(type);
+                g.region.push_back(index);
+                g.depth.push_back(0);
+                g.gravity.push_back(0);
+                g.volume.push_back(volume);
+                ++count;
+            }
+        }
+        g.regionNames.push_back(reg.name);
+        g.regionTypes.push_back(reg.type);
+        g.regionCounts.push_back(count);
+    }
+}
+
 } // namespace
 
 GeometryDict GeometryDict::read(const fs::path& caseDir)
@@ -269,7 +348,7 @@ GeneratedParticles<Dim> GeometryDict::generate() const
     const Dictionary& regionsDict = dict_.subDict("regions");
     std::vector<Region<Dim>> regions;
     for (const auto& name : regionsDict.keys())
-        regions.push_back(readRegion<Dim>(regionsDict, name, caseDir_));
+        regions.push_back(readRegion<Dim>(regionsDict, name, caseDir_, dx_));
 
     GeneratedParticles<Dim> g;
     g.dx = dx_;
@@ -280,6 +359,14 @@ GeneratedParticles<Dim> GeometryDict::generate() const
     {
         const auto& reg = regions[r];
         const bool wall = reg.type == "wall";
+        const ParticleType volumeType = reg.type == "fluid" ? ParticleType::Fluid
+                                        : reg.fixed         ? ParticleType::SolidFixed
+                                                            : ParticleType::Solid;
+        if (reg.concentric)
+        {
+            addConcentric(reg, int(r), volumeType, g);
+            continue;
+        }
         const Real offset = wall ? 0.0 : 0.5;
         const auto b = reg.shape->bounds();
         std::array<long, Dim> lo, hi, i;
@@ -331,10 +418,10 @@ GeneratedParticles<Dim> GeometryDict::generate() const
                 }
                 g.x.push_back(x);
                 g.v.push_back(reg.velocity);
-                g.type.push_back(!wall                 ? (reg.type == "fluid" ? ParticleType::Fluid
-                                                                              : ParticleType::Solid)
+                g.type.push_back(!wall                  ? volumeType
                                  : wet < 0.5 * dx - tol ? ParticleType::WallInterface
                                                         : ParticleType::Wall);
+                g.volume.push_back(0);
                 g.region.push_back(int(r));
                 g.depth.push_back(depth);
                 g.gravity.push_back(gNorm);
@@ -351,6 +438,31 @@ GeneratedParticles<Dim> GeometryDict::generate() const
         g.regionNames.push_back(reg.name);
         g.regionTypes.push_back(reg.type);
         g.regionCounts.push_back(count);
+    }
+
+    // A concentric region's particles are off the lattice: no other fluid or solid region's
+    // particle may lie inside its shape, nor its particles inside another's.
+    for (std::size_t c = 0; c < regions.size(); ++c)
+    {
+        if (!regions[c].concentric) continue;
+        for (std::size_t n = 0; n < g.size(); ++n)
+        {
+            const auto& reg = regions[g.region[n]];
+            if (reg.type == "wall" || g.region[n] == int(c)) continue;
+            if (regions[c].shape->signedDistance(g.x[n]) < 0)
+                regionsDict.fatal(regions[c].name, "regions '" + reg.name + "' and '" +
+                                                       regions[c].name + "' overlap at " +
+                                                       point<Dim>(g.x[n]));
+        }
+        for (std::size_t n = 0; n < g.size(); ++n)
+            if (g.region[n] == int(c))
+                for (std::size_t o = 0; o < regions.size(); ++o)
+                    if (o != c && regions[o].type != "wall" &&
+                        regions[o].shape->signedDistance(g.x[n]) < 0)
+                        regionsDict.fatal(regions[c].name, "regions '" + regions[o].name +
+                                                               "' and '" + regions[c].name +
+                                                               "' overlap at " +
+                                                               point<Dim>(g.x[n]));
     }
 
     // Fluid and solid particles must sit at least dx/2 in front of every wall surface.
@@ -396,7 +508,7 @@ GeometryDict::insideWalls(std::vector<std::string>* skipped, Real depth) const
             if (skipped) skipped->push_back(name);
             continue;
         }
-        Region<Dim> r = readRegion<Dim>(regionsDict, name, caseDir_);
+        Region<Dim> r = readRegion<Dim>(regionsDict, name, caseDir_, dx_);
         boxes.push_back(r.shape->bounds());
         walls.emplace_back(std::move(r.shape));
     }
@@ -421,7 +533,9 @@ ParticleSet<Dim> toParticleSet(const GeneratedParticles<Dim>& g, const eos::Tait
         const Real head = rho0 * g.gravity[n] * g.depth[n];
         const Real rho = fluid && g.gravity[n] > 0 ? eos.density(eos.p0() + head) : rho0;
         Real m = fluid ? rho : rho0;
-        for (int k = 0; k < Dim; ++k) m *= g.dx;
+        if (g.volume[n] > 0) m *= g.volume[n];
+        else
+            for (int k = 0; k < Dim; ++k) m *= g.dx;
         ps.addReal(g.x[n], g.v[n], rho, m, g.type[n]);
         ps.p.back() = eos.p0() + (fluid ? head : 0.0);
     }

@@ -50,6 +50,7 @@ struct GeneratedParticles
     std::vector<ParticleType> type;
     std::vector<int> region;
     std::vector<Real> depth, gravity;
+    std::vector<Real> volume;  // a particle's own volume ('lattice concentric'); 0: dx^Dim
 
     std::size_t size() const { return x.size(); }
 };
@@ -87,7 +88,7 @@ private:
 
 // The particle set of a scene: fluid density from the Tait law in hydrostatic balance,
 // rho = eos.density(p0 + rho0 |g| depth) (rho0 without 'hydrostatic'), walls and solids at rho0;
-// mass rho dx^Dim; pressure p0 + rho0 |g| depth.
+// mass rho dx^Dim (rho times its own volume off the lattice); pressure p0 + rho0 |g| depth.
 template <int Dim>
 ParticleSet<Dim> toParticleSet(const GeneratedParticles<Dim>& g, const eos::Tait& eos);
 

@@ -1,4 +1,5 @@
-// Shapes of a geometryDict: primitives (box, cylinder, sphere; in 2D rectangle, circle, polygon),
+// Shapes of a geometryDict: primitives (box, cylinder, sphere; in 2D rectangle, circle, annulus,
+// polygon),
 // the booleans union and subtract, and closed STL surfaces (StlSurface.hpp). Each shape is asked
 // two things at a lattice point:
 //   signedDistance(x)  < 0 inside, > 0 outside, 0 on the surface. Exact for the primitives and
@@ -74,6 +75,29 @@ public:
 private:
     Vec<Dim> c_;
     Real r_;
+};
+
+// Annulus (2D): the ring between two concentric circles, innerRadius < outerRadius.
+class AnnulusShape : public Shape<2>
+{
+public:
+    AnnulusShape(const Vec<2>& centre, Real inner, Real outer)
+        : c_(centre), inner_(inner), outer_(outer)
+    {
+    }
+    Real signedDistance(const Vec<2>& x) const override
+    {
+        const Real r = (x - c_).norm();
+        return std::max(r - outer_, inner_ - r);
+    }
+    Bounds<2> bounds() const override
+    {
+        return {c_ - Vec<2>::Constant(outer_), c_ + Vec<2>::Constant(outer_)};
+    }
+
+private:
+    Vec<2> c_;
+    Real inner_, outer_;
 };
 
 // Capped cylinder from point1 to point2 (3D).

@@ -113,7 +113,9 @@ std::vector<io::PointArray> solidArrays(const Scene& scene, const std::string& b
 template <class Model, class Scene>
 void runSolidScene(Scene& scene, const SolidRunSettings& settings, io::CaseFiles& files,
                    const TimeStepLimits& limits, const std::string& bodyName,
-                   const std::function<void(Real, long, const functionObjects::SolidEnergy&)>& extraMonitor,
+                   const std::function<void(Real, long,
+                                            const functionObjects::SolidEnergyOf<Scene::Dim>&)>&
+                       extraMonitor,
                    const std::function<std::string()>& stop = {},
                    const std::function<io::StateMap()>& saveState = {},
                    const std::function<void(const io::CheckpointState&)>& restoreState = {},
@@ -122,13 +124,13 @@ void runSolidScene(Scene& scene, const SolidRunSettings& settings, io::CaseFiles
     // The energies of the current step, summed once for the solidEnergy file and extraMonitor.
     const Real shearModulus = settings.material.shearModulus();
     long step = 0, energyStep = -1;
-    functionObjects::SolidEnergy energy;
+    functionObjects::SolidEnergyOf<Scene::Dim> energy;
     // the artificial viscosity's work, its power sampled every 10 steps (ViscousWork), checkpointed
     functionObjects::ViscousWork viscousWork(10);
     const auto energies = [&]() {
         if (energyStep != step)
         {
-            energy = functionObjects::SolidEnergy::of(scene, shearModulus);
+            energy = functionObjects::SolidEnergyOf<Scene::Dim>::of(scene, shearModulus);
             viscousWork.fill(energy);
         }
         energyStep = step;
@@ -137,9 +139,10 @@ void runSolidScene(Scene& scene, const SolidRunSettings& settings, io::CaseFiles
     const auto view = functionObjects::sceneView(scene);
     using View = std::decay_t<decltype(view)>;
     auto table = functionObjects::genericFunctionObjects<View>();
-    table.add("solidEnergy", functionObjects::SolidEnergyMonitor::keys(),
+    using EnergyMonitor = functionObjects::SolidEnergyMonitor<Scene::Dim>;
+    table.add("solidEnergy", EnergyMonitor::keys(),
               [&](const functionObjects::FunctionObjectContext& c, const View&) {
-                  return std::make_unique<functionObjects::SolidEnergyMonitor>(c, energies);
+                  return std::make_unique<EnergyMonitor>(c, energies);
               });
     table.addDefault("solidEnergy", "solidEnergy");
     if (addFunctionObjects) addFunctionObjects(table);

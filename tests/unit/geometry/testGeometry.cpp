@@ -427,3 +427,74 @@ BOOST_AUTO_TEST_CASE(damBreakTutorialRebuilt)
     BOOST_TEST(sameRho == fluid);
     BOOST_TEST(sameMass == fluid);
 }
+
+// A solid region's clamp ('fixed yes;': SolidFixed), the annulus on the lattice (area within the
+// lattice bound) and filled in concentric rings ('lattice concentric': the rings' count, radii,
+// alternate half-spacing turn and masses, the area exact), and their errors.
+BOOST_AUTO_TEST_CASE(solidClampAndConcentricAnnulus)
+{
+    const auto plate = make2(dict(2, 0.1,
+                                  "clamp { type solid; fixed yes;"
+                                  " rectangle { min (-0.3 0); max (0 0.2); } }\n"
+                                  "plate { type solid; velocity (0 1);"
+                                  " rectangle { min (0 0); max (1 0.2); } }"));
+    BOOST_TEST(plate.regionCounts[0] == 6u);
+    BOOST_TEST(plate.regionCounts[1] == 20u);
+    for (std::size_t n = 0; n < plate.size(); ++n)
+    {
+        BOOST_TEST((plate.type[n] == ParticleType::SolidFixed) == (plate.region[n] == 0));
+        BOOST_TEST(plate.v[n][1] == (plate.region[n] == 0 ? 0.0 : 1.0));
+    }
+
+    const double r1 = 0.3, r2 = 0.7, area = M_PI * (r2 * r2 - r1 * r1);
+    const std::string shape = "annulus { centre (0.5 -0.2); innerRadius 0.3; outerRadius 0.7; }";
+    const auto onLattice = make2(dict(2, 0.02, "ring { type solid; " + shape + " }"));
+    volumeError(onLattice, area, 2 * M_PI * (r1 + r2));
+
+    const double dx = 0.1;
+    const auto rings = make2(dict(2, dx, "ring { type solid; lattice concentric; " + shape + " }"));
+    const eos::Tait eos(2.0, 10.0, 7.0, 0.0);
+    const auto ps = geometry::toParticleSet(rings, eos);
+    std::size_t n = 0;
+    double mass = 0;
+    for (int k = 0; k < 4; ++k)
+    {
+        const double r = r1 + (k + 0.5) * dx;
+        const long count = std::lround(2 * M_PI * r / dx);
+        for (long a = 0; a < count; ++a, ++n)
+        {
+            const Vec<2> rel = rings.x[n] - Vec<2>(0.5, -0.2);
+            BOOST_TEST(std::abs(rel.norm() - r) < 1e-12);
+            const double angle = 2 * M_PI * (a + 0.5 * (k % 2)) / count;
+            BOOST_TEST(std::abs(rel[1] - r * std::sin(angle)) < 1e-12);
+            BOOST_TEST(ps.m[n] == 2.0 * (2.0 * M_PI * r * dx / count));
+            BOOST_TEST(int(rings.type[n]) == int(ParticleType::Solid));
+            mass += ps.m[n];
+        }
+    }
+    BOOST_TEST(n == rings.size());
+    BOOST_TEST(std::abs(mass - 2.0 * area) < 1e-12 * mass);
+
+    const auto two = [](const std::string& regions) { make2(dict(2, 0.1, regions)); };
+    expectError([&] { two("a { type fluid; fixed yes;\n circle { centre (0 0); radius 1; } }"); },
+                5, "fixed", "solid region's key");
+    expectError([&] { two("a { type solid; fixed yes; velocity (1 0);\n"
+                          " circle { centre (0 0); radius 1; } }"); },
+                5, "velocity", "held at rest");
+    expectError([&] { two("a { type solid; lattice concentric;\n"
+                          " circle { centre (0 0); radius 1; } }"); },
+                5, "lattice", "annulus");
+    expectError([&] { two("a { type solid; lattice polar;\n"
+                          " circle { centre (0 0); radius 1; } }"); },
+                5, "lattice", "polar");
+    expectError([&] { two("a { type solid; lattice concentric;\n annulus { centre (0 0);"
+                          " innerRadius 0.3; outerRadius 0.75; } }"); },
+                6, "outerRadius", "whole number of dx");
+    expectError([&] { two("a { type solid;\n annulus { centre (0 0);"
+                          " innerRadius 0.3; outerRadius 0.3; } }"); },
+                6, "outerRadius", "must exceed innerRadius");
+    expectError([&] { two("a { type solid; lattice concentric; annulus { centre (0 0);"
+                          " innerRadius 0.3; outerRadius 0.7; } }\n"
+                          "b { type solid; circle { centre (0.5 0); radius 0.2; } }"); },
+                5, "a", "overlap");
+}
