@@ -178,5 +178,24 @@ END
 done
 expect fail "SPHERIC Test 2 on a header alone" "$G" check "$work/noRuns.csv"
 
+echo "== 3D sphere collision (intact, rebound, separated, momentum from the monitor and the .vtp, energy balance)"
+G=$V/solidSpheres3D/Allrun R=$V/solidSpheres3D/results/summary.csv
+expect pass "committed study" "$G" check "$R"
+expect fail "3D spheres on a header alone" "$G" check "$work/noRuns.csv"
+lost=$(sph_field "$R" R10 energyLoss)
+wrongFigures "$G" "$R" <<END
+R10|energyBalanceError|0.2|energy balance error 0.2
+R10|energyBalanceError|0.08|energy balance error 0.08 at R10 (within 0.10, but not below R5's)
+R10|energyBalanceError|$lost|balance without the viscous work (= energyLoss)
+R10|momentumError|1e-9|momentum error 1e-9
+R5|momentumErrorFromVtp|1e-9|momentum error from the .vtp 1e-9
+R10|momentumErrorFromVtp||momentum error from the .vtp empty
+R10|finalUx0|5.0|sphere 0 not rebounding
+R5|finalUx1|-1|sphere 1 not rebounding
+R10|finalGap|0.001|spheres not separated
+R10|maxClusters0|2|sphere 0 in two pieces
+R5|minLargest1|0.99|sphere 1 lost a particle
+END
+
 [ $fail -eq 0 ] && echo "gate checks: all $cases cases as expected" || echo "gate checks: FAILED"
 exit $fail

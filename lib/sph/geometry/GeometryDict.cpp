@@ -234,7 +234,8 @@ Region<Dim> readRegion(const Dictionary& regions, const std::string& name, const
     }
     if (d.found("lattice") && d.getWord("lattice", {"cartesian", "concentric"}) == "concentric")
     {
-        if (r.type == "wall") d.fatal("lattice", "lattice concentric fills a fluid or solid region");
+        if (r.type == "wall")
+            d.fatal("lattice", "lattice concentric fills a fluid or solid region");
         if (!d.found("annulus"))
             d.fatal("lattice", "lattice concentric fills an annulus { } region (2D)");
         if constexpr (Dim == 2)

@@ -17,6 +17,9 @@
 // surface itself (the interface layer of the seed's boundary particles, §4.2) and the fluid's
 // first layer is dx/2 from it. A wall particle less than dx/2 from the wetted surface is an
 // interface particle (keeps rho0), the others are wall-layer particles.
+// A solid region with 'fixed yes;' is a clamp (SolidFixed particles); an annulus region with
+// 'lattice concentric;' (2D) is filled in concentric rings of particles instead, each particle
+// its share of its ring's area (the rings of ringCollisionSPH).
 // Errors (each naming file, line and key): unknown keys or shapes, a 2D shape in a 3D dict or
 // the reverse, a region with no particle, a fluid or solid particle inside a wall or closer than
 // dx/2 to its surface, two regions placing a particle on the same lattice point, particles above
