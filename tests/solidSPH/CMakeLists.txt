@@ -5,7 +5,7 @@ set(solidWork ${SPH_TEST_WORK}/solidSPH)
 set(spheres ${PROJECT_SOURCE_DIR}/tutorials/solidSpheres3D)
 add_test(NAME solidSPH_ringsEquivalent
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/ringsEquivalent.sh ${CMAKE_BINARY_DIR}/bin
-                 ${PROJECT_SOURCE_DIR}/tutorials ${solidWork}/equivalent 2e-5)
+                 ${PROJECT_SOURCE_DIR}/tutorials ${solidWork}/equivalent 1e-5)
 add_test(NAME solidSPH_badInput
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/badInputs.sh ${CMAKE_BINARY_DIR}/bin
                  ${PROJECT_SOURCE_DIR}/tutorials ${solidWork}/badInput)
