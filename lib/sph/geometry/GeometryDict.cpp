@@ -8,6 +8,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <memory>
 #include <unordered_map>
 
@@ -175,6 +176,7 @@ struct Region
     ShapePtr<Dim> shape;
     Vec<Dim> velocity = Vec<Dim>::Zero();
     int layers = -1;  // wall layers behind the interface; -1: the whole shape
+    bool staggered = false;  // a wall on the volumes' cell centres (no interface layer)
     bool hydrostatic = false;
     Vec<Dim> gravity = Vec<Dim>::Zero();
     Real freeSurface = 0;
@@ -187,7 +189,7 @@ Region<Dim> readRegion(const Dictionary& regions, const std::string& name, const
         regions.fatal(name, "a region is a sub-dictionary: " + name +
                                 " { type fluid; box { ... } }");
     const Dictionary& d = regions.subDict(name);
-    std::vector<std::string> keys = {"type", "velocity", "layers", "hydrostatic"};
+    std::vector<std::string> keys = {"type", "velocity", "layers", "staggered", "hydrostatic"};
     const auto all = allShapes();
     keys.insert(keys.end(), all.begin(), all.end());
     d.allowKeys(keys);
@@ -208,6 +210,11 @@ Region<Dim> readRegion(const Dictionary& regions, const std::string& name, const
         if (r.type != "wall") d.fatal("layers", "layers is a wall region's key");
         r.layers = d.get<int>("layers");
         if (r.layers < 0 || r.layers > 20) d.fatal("layers", "layers must be 0 to 20");
+    }
+    if (d.found("staggered"))
+    {
+        if (r.type != "wall") d.fatal("staggered", "staggered is a wall region's key");
+        r.staggered = d.get<bool>("staggered");
     }
     if (d.found("hydrostatic"))
     {
@@ -240,6 +247,55 @@ std::uint64_t latticeKey(const std::array<long, Dim>& i)
     return key;
 }
 
+// 'periodic { x (lower upper); ... }': the axes along which the case repeats, each period a
+// whole multiple of dx (else the lattice would not close on itself across the faces).
+void readPeriodic(const Dictionary& dict, int dims, Real dx, std::vector<PeriodicAxis>& out)
+{
+    if (!dict.isDict("periodic"))
+        dict.fatal("periodic", "periodic expects a sub-dictionary: periodic { x (0 1e-3); }");
+    const Dictionary& p = dict.subDict("periodic");
+    const std::vector<std::string> names =
+        dims == 2 ? std::vector<std::string>{"x", "y"} : std::vector<std::string>{"x", "y", "z"};
+    p.allowKeys(names);
+    if (p.keys().empty()) dict.fatal("periodic", "periodic { } names no axis (x, y or z)");
+    for (const auto& name : p.keys())
+    {
+        PeriodicAxis a;
+        a.axis = int(std::find(names.begin(), names.end(), name) - names.begin());
+        const auto range = p.get<Vec<2>>(name);
+        a.lower = range[0];
+        a.upper = range[1];
+        if (!range.allFinite() || !(a.upper > a.lower))
+            p.fatal(name, "the periodic range (lower upper) needs upper > lower, both finite");
+        const Real cells = a.length() / dx;
+        if (std::abs(cells - std::round(cells)) > 1e-6)
+            p.fatal(name, "the period " + str(a.length()) + " is not a whole multiple of dx = " +
+                              str(dx) + " (" + str(cells) + " dx): the lattice would not close "
+                              "on itself across the periodic faces");
+        out.push_back(a);
+    }
+}
+
+// The point brought into the periodic box along every periodic axis.
+template <int Dim>
+Vec<Dim> wrapped(Vec<Dim> x, const std::vector<PeriodicAxis>& axes, Real tol)
+{
+    for (const auto& a : axes)
+        x[a.axis] -= a.length() * std::floor((x[a.axis] - a.lower + tol) / a.length());
+    return x;
+}
+
+template <int Dim>
+bool outsidePeriodicBox(const Vec<Dim>& x, const std::vector<PeriodicAxis>& axes, Real tol)
+{
+    for (const auto& a : axes)
+        if (x[a.axis] < a.lower - tol || x[a.axis] >= a.upper - tol) return true;
+    return false;
+}
+
+// Wall particles within this many dx of a periodic face must match their images across it.
+constexpr int periodicBand = 4;
+
 } // namespace
 
 GeometryDict GeometryDict::read(const fs::path& caseDir)
@@ -250,11 +306,27 @@ GeometryDict GeometryDict::read(const fs::path& caseDir)
 GeometryDict::GeometryDict(Dictionary dict, fs::path caseDir)
     : dict_(std::move(dict)), caseDir_(std::move(caseDir))
 {
-    dict_.allowKeys({"dimensions", "dx", "regions"});
+    dict_.allowKeys({"dimensions", "dx", "origin", "periodic", "regions"});
     dimensions_ = dict_.get<int>("dimensions");
     if (dimensions_ != 2 && dimensions_ != 3)
         dict_.fatal("dimensions", "dimensions must be 2 or 3");
     dx_ = dict_.getPositive("dx");
+    if (dict_.found("origin"))
+    {
+        if (dimensions_ == 2)
+        {
+            const auto o = dict_.get<Vec<2>>("origin");
+            origin_ = {o[0], o[1], 0.0};
+        }
+        else
+        {
+            const auto o = dict_.get<Vec<3>>("origin");
+            origin_ = {o[0], o[1], o[2]};
+        }
+        for (const Real c : origin_)
+            if (!std::isfinite(c)) dict_.fatal("origin", "the origin must be finite");
+    }
+    if (dict_.found("periodic")) readPeriodic(dict_, dimensions_, dx_, periodic_);
     const Dictionary& regions = dict_.subDict("regions");
     if (regions.keys().empty()) dict_.fatal("regions", "no region is given");
 }
@@ -274,21 +346,38 @@ GeneratedParticles<Dim> GeometryDict::generate() const
     GeneratedParticles<Dim> g;
     g.dx = dx_;
     const Real dx = dx_, tol = 1e-9 * dx_;
-    // Lattice points taken, per lattice (0 volumes, 1 walls): which region took each.
+    const Vec<Dim> origin = this->origin<Dim>();
+    const auto& periodic = periodic_;
+    const char* axisNames[] = {"x", "y", "z"};
+    // Lattice points taken, per lattice (0 cell centres, 1 nodes): which region took each.
     std::unordered_map<std::uint64_t, int> taken[2];
     for (std::size_t r = 0; r < regions.size(); ++r)
     {
         const auto& reg = regions[r];
         const bool wall = reg.type == "wall";
-        const Real offset = wall ? 0.0 : 0.5;
+        // Walls on the lattice's nodes, volumes (and staggered walls) on its cell centres.
+        const bool nodes = wall && !reg.staggered;
+        const Real offset = nodes ? 0.0 : 0.5;
         const auto b = reg.shape->bounds();
         std::array<long, Dim> lo, hi, i;
         double points = 1;
         for (int k = 0; k < Dim; ++k)
         {
-            lo[k] = static_cast<long>(std::floor(b.lo[k] / dx - offset)) - 1;
-            hi[k] = static_cast<long>(std::ceil(b.hi[k] / dx - offset)) + 1;
-            points *= double(hi[k] - lo[k] + 1);
+            lo[k] = static_cast<long>(std::floor((b.lo[k] - origin[k]) / dx - offset)) - 1;
+            hi[k] = static_cast<long>(std::ceil((b.hi[k] - origin[k]) / dx - offset)) + 1;
+            // Along a periodic axis: the period and a band of periodicBand dx either side, whose
+            // points are not generated but checked against their images inside.
+            for (const auto& a : periodic)
+                if (a.axis == k)
+                {
+                    lo[k] = std::max(lo[k], static_cast<long>(std::floor(
+                                                (a.lower - origin[k]) / dx - offset)) -
+                                                periodicBand);
+                    hi[k] = std::min(hi[k], static_cast<long>(std::ceil(
+                                                (a.upper - origin[k]) / dx - offset)) +
+                                                periodicBand);
+                }
+            points *= double(std::max(hi[k] - lo[k] + 1, 0L));
             if (std::max(std::abs(lo[k]), std::abs(hi[k])) >= (1L << 20))
                 regionsDict.fatal(reg.name, "region '" + reg.name + "' spans more than 2^20 dx "
                                             "from the origin along an axis: dx too small?");
@@ -296,23 +385,53 @@ GeneratedParticles<Dim> GeometryDict::generate() const
         if (points > 5e8)
             regionsDict.fatal(reg.name, "region '" + reg.name + "' would test " + str(points) +
                                             " lattice points: dx too small?");
-        std::size_t count = 0;
-        i = lo;
-        while (true)
-        {
-            Vec<Dim> x;
-            for (int k = 0; k < Dim; ++k) x[k] = (Real(i[k]) + offset) * dx;
+        // Whether a lattice point is one of the region's particles (and a wall's wet distance).
+        const auto member = [&](const Vec<Dim>& x, Real& wet) {
             const Real d = reg.shape->signedDistance(x);
             bool in = wall ? d <= tol : d < -tol;
-            Real wet = 0;
+            wet = 0;
             if (in && wall)
             {
                 wet = reg.shape->wetDistance(x);
                 in = reg.layers < 0 || wet <= reg.layers * dx + tol;
             }
-            if (in)
+            return in;
+        };
+        // Periodic faces: a wall particle within dx of a face, and the first point near a face
+        // whose image across it differs (in or out, or its depth behind the wetted surface).
+        bool touchesFace = false, mismatch = false;
+        Vec<Dim> mismatchAt = Vec<Dim>::Zero();
+        std::size_t count = 0;
+        i = lo;
+        while (points > 0)  // 0: the region lies beyond the periodic band
+        {
+            Vec<Dim> x;
+            for (int k = 0; k < Dim; ++k) x[k] = origin[k] + (Real(i[k]) + offset) * dx;
+            Real wet = 0;
+            const bool in = member(x, wet);
+            if (!periodic.empty() && outsidePeriodicBox<Dim>(x, periodic, tol))
             {
-                const auto [it, fresh] = taken[wall].emplace(latticeKey<Dim>(i), int(r));
+                // Beyond a periodic face: not a particle; its image inside must be one if it is.
+                const Vec<Dim> image = wrapped<Dim>(x, periodic, tol);
+                Real wetImage = 0;
+                const bool inImage = member(image, wetImage);
+                if (in && !inImage)
+                    regionsDict.fatal(reg.name,
+                                      "region '" + reg.name + "' crosses a periodic face: it "
+                                      "holds " + point<Dim>(x) + " beyond the period but not its "
+                                      "image " + point<Dim>(image) + " (geometryDict periodic: "
+                                      "a region must repeat across the faces or end inside)");
+                if (wall && !mismatch &&
+                    (in != inImage || (in && std::abs(wet - wetImage) > 1e-6 * dx)))
+                    mismatch = true, mismatchAt = image;
+            }
+            else if (in)
+            {
+                for (const auto& a : periodic)
+                    touchesFace = touchesFace || (wall && std::min(x[a.axis] - a.lower,
+                                                                   a.upper - x[a.axis]) <
+                                                              dx - tol);
+                const auto [it, fresh] = taken[nodes].emplace(latticeKey<Dim>(i), int(r));
                 if (!fresh)
                     regionsDict.fatal(reg.name, "regions '" + regions[it->second].name +
                                                     "' and '" + reg.name +
@@ -338,11 +457,26 @@ GeneratedParticles<Dim> GeometryDict::generate() const
                 g.region.push_back(int(r));
                 g.depth.push_back(depth);
                 g.gravity.push_back(gNorm);
+                g.wallDepth.push_back(wall ? wet : 0.0);
                 ++count;
             }
             int k = 0;  // next lattice point, x fastest
             for (; k < Dim && ++i[k] > hi[k]; ++k) i[k] = lo[k];
             if (k == Dim) break;
+        }
+        if (touchesFace && mismatch)
+        {
+            std::string faces;
+            for (const auto& a : periodic) faces += (faces.empty() ? "" : ", ") +
+                                                    std::string(axisNames[a.axis]);
+            regionsDict.fatal(reg.name, "wall region '" + reg.name + "' reaches a periodic face (" +
+                                        faces + ") but does not continue across it as it is "
+                                        "inside: near " + point<Dim>(mismatchAt) + " its "
+                                        "particles and their images differ. A wall at a "
+                                        "periodic face must run through it: extend its shape "
+                                        "(and each part of a subtract or union) " +
+                                        std::to_string(periodicBand) + " dx or more past both "
+                                        "faces");
         }
         if (count == 0)
             regionsDict.fatal(reg.name, "region '" + reg.name + "' yields no particle: its shape "
@@ -411,6 +545,32 @@ GeometryDict::insideWalls(std::vector<std::string>* skipped, Real depth) const
 }
 
 template <int Dim>
+std::function<Real(const Vec<Dim>&)>
+GeometryDict::wallDistance(std::vector<std::string>* skipped) const
+{
+    const Dictionary& regionsDict = dict_.subDict("regions");
+    std::vector<std::shared_ptr<const Shape<Dim>>> walls;
+    for (const auto& name : regionsDict.keys())
+    {
+        if (!regionsDict.isDict(name) ||
+            regionsDict.subDict(name).getOrDefault<std::string>("type", "") != "wall")
+            continue;
+        if (holdsStl(regionsDict.subDict(name)))
+        {
+            if (skipped) skipped->push_back(name);
+            continue;
+        }
+        walls.emplace_back(readRegion<Dim>(regionsDict, name, caseDir_).shape);
+    }
+    if (walls.empty()) return {};
+    return [walls](const Vec<Dim>& x) {
+        Real d = std::numeric_limits<Real>::max();
+        for (const auto& w : walls) d = std::min(d, w->signedDistance(x));
+        return std::max(d, Real(0));
+    };
+}
+
+template <int Dim>
 ParticleSet<Dim> toParticleSet(const GeneratedParticles<Dim>& g, const eos::Tait& eos)
 {
     ParticleSet<Dim> ps;
@@ -458,6 +618,8 @@ fs::path writeParticles(const fs::path& caseDir, const std::string& caseName,
     template GeneratedParticles<D> GeometryDict::generate<D>() const;                           \
     template std::function<bool(const Vec<D>&)> GeometryDict::insideWalls<D>(                     \
         std::vector<std::string>*, Real) const;                                                  \
+    template std::function<Real(const Vec<D>&)> GeometryDict::wallDistance<D>(                    \
+        std::vector<std::string>*) const;                                                        \
     template ParticleSet<D> toParticleSet(const GeneratedParticles<D>&, const eos::Tait&);       \
     template std::string regionSummary(const GeneratedParticles<D>&);                            \
     template fs::path writeParticles(const fs::path&, const std::string&,                        \

@@ -28,6 +28,7 @@
 #include "sph/io/Dictionary.hpp"
 #include "sph/particles/ParticleSet.hpp"
 
+#include <array>
 #include <filesystem>
 #include <functional>
 #include <string>
@@ -50,8 +51,20 @@ struct GeneratedParticles
     std::vector<ParticleType> type;
     std::vector<int> region;
     std::vector<Real> depth, gravity;
+    // Wall particles: the distance behind the wetted surface (what the layers are counted
+    // from); 0 for fluid and solid particles (GeometryDict::wallDistance gives theirs).
+    std::vector<Real> wallDepth;
 
     std::size_t size() const { return x.size(); }
+};
+
+// An axis along which the case is periodic (geometryDict 'periodic'): the flow repeats with the
+// period upper - lower, a whole multiple of dx; particles are generated in [lower, upper).
+struct PeriodicAxis
+{
+    int axis = 0;
+    Real lower = 0, upper = 0;
+    Real length() const { return upper - lower; }
 };
 
 class GeometryDict
@@ -64,6 +77,14 @@ public:
     int dimensions() const { return dimensions_; }
     Real dx() const { return dx_; }
     const io::Dictionary& dict() const { return dict_; }
+    // 'origin': where the lattices are anchored (default 0): volumes at origin + (i + 1/2) dx,
+    // walls at origin + i dx (the first Dim components).
+    template <int Dim>
+    Vec<Dim> origin() const
+    {
+        return Vec<Dim>(Eigen::Map<const Vec<Dim>>(origin_.data()));
+    }
+    const std::vector<PeriodicAxis>& periodicAxes() const { return periodic_; }
 
     // The particles of every region (Dim must be dimensions()).
     template <int Dim>
@@ -78,11 +99,20 @@ public:
     std::function<bool(const Vec<Dim>&)> insideWalls(std::vector<std::string>* skipped = nullptr,
                                                      Real depth = 0) const;
 
+    // The distance of a point from the nearest wall region's surface (its signed distance,
+    // clamped at 0), for a point in the fluid: the wall distance the extrapolated no-slip of
+    // MorrisViscosity needs for every fluid particle at every step. As insideWalls, walls built
+    // with an STL surface are left out and named in 'skipped'. Empty when no wall is tested.
+    template <int Dim>
+    std::function<Real(const Vec<Dim>&)> wallDistance(std::vector<std::string>* skipped) const;
+
 private:
     io::Dictionary dict_;
     std::filesystem::path caseDir_;
     int dimensions_ = 0;
     Real dx_ = 0;
+    std::array<Real, 3> origin_{};
+    std::vector<PeriodicAxis> periodic_;
 };
 
 // The particle set of a scene: fluid density from the Tait law in hydrostatic balance,
