@@ -17,6 +17,10 @@
 // surface itself (the interface layer of the seed's boundary particles, §4.2) and the fluid's
 // first layer is dx/2 from it. A wall particle less than dx/2 from the wetted surface is an
 // interface particle (keeps rho0), the others are wall-layer particles.
+// Optional top-level keys: 'origin (x y z);' anchors both lattices there (default 0);
+// 'periodic { x (lower upper); }' makes an axis periodic: particles only in [lower, upper), the
+// period a whole multiple of dx, a region cut by a periodic face or a wall ending at one refused.
+// A wall region with 'staggered yes;' is filled at the cell centres (no interface layer).
 // Errors (each naming file, line and key): unknown keys or shapes, a 2D shape in a 3D dict or
 // the reverse, a region with no particle, a fluid or solid particle inside a wall or closer than
 // dx/2 to its surface, two regions placing a particle on the same lattice point, particles above

@@ -52,8 +52,8 @@ std::string duct(const std::string& period, const std::string& wallX, bool stagg
     return "dimensions 3;\ndx 0.1;\nperiodic { x " + period + "; }\nregions\n{\n"
            "water { type fluid; box { min (0 0 0); max (0.6 1 1); } }\n"
            "duct { type wall; layers 3;" + (staggered ? " staggered yes;" : "") +
-           "\n subtract { outside { box { min (" + wallX + " -0.3 -0.3); max (" +
-           "1.6 1.3 1.3); } }\n inside { box { min (" + wallX + " 0 0); max (1.6 1 1); } } } }\n}\n";
+           "\n subtract { outside { box { min (" + wallX + " -0.3 -0.3); max (1.6 1.3 1.3); } }"
+           "\n inside { box { min (" + wallX + " 0 0); max (1.6 1 1); } } } }\n}\n";
 }
 
 } // namespace
