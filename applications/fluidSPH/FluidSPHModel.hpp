@@ -11,7 +11,7 @@
 // sum: a geometryDict dam break runs bit for bit as damBreakSPH runs it.
 #pragma once
 
-#include "sph/boundary/BoundaryParticles.hpp"
+#include "modules/fluid/GeometryWalls.hpp"
 #include "sph/scene/FluidScene.hpp"
 #include "sph/terms/ArtificialStress.hpp"
 #include "sph/terms/ArtificialViscosity.hpp"
@@ -36,6 +36,6 @@ struct FluidSPHModel
                                            sph::terms::XsphCorrection,
                                            sph::terms::TransportVelocity,
                                            sph::terms::BodyForce<Dim>>,
-                      sph::boundary::BoundaryParticles<Dim>>
+                      sph::modules::GeometryWalls<Dim>>
 {
 };
