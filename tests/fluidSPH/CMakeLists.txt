@@ -1,6 +1,6 @@
 # fluidSPH (applications/fluidSPH): the dam break through a geometryDict against damBreakSPH,
-# 3D (-dryRun, a run, the exact restart), bad input, -parallel against the serial run, smoke
-# and 1 against 2 threads.
+# 3D (-dryRun, a run, the exact restart), bad input, -parallel against the serial run, smoke,
+# 1 against 2 threads; the square duct's gates and its CI subset.
 set(fluidWork ${SPH_TEST_WORK}/fluidSPH)
 add_test(NAME fluidSPH_damBreakEquivalent
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/damBreakEquivalent.sh ${CMAKE_BINARY_DIR}/bin
@@ -44,3 +44,12 @@ foreach(fluidCase ${PROJECT_SOURCE_DIR}/tutorials/fluidDamBreak2D
     set_tests_properties(smoke_fluidSPH_${caseName} threadsIdentical_fluidSPH_${caseName}
                          PROPERTIES LABELS smoke)
 endforeach()
+# The square duct (tutorials/squareDuct, validation/squareDuct): its gates fed wrong figures
+# (no run), and the CI subset, 10 particles across against the analytic series.
+add_test(NAME fluidSPH_squareDuctGates
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/squareDuctGates.sh ${PROJECT_SOURCE_DIR}
+                 ${fluidWork}/squareDuctGates)
+set_tests_properties(fluidSPH_squareDuctGates PROPERTIES LABELS regression)
+add_test(NAME validation_squareDuct COMMAND ${PROJECT_SOURCE_DIR}/validation/squareDuct/Allrun ci)
+set_tests_properties(validation_squareDuct PROPERTIES LABELS validation
+                     ENVIRONMENT "SPH_BIN=${CMAKE_BINARY_DIR}/bin;OMP_NUM_THREADS=1" TIMEOUT 600)

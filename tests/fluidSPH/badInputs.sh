@@ -3,8 +3,10 @@
 # (or damBreakSPH) and checks exit code 1 and a message naming the file and key (or the option)
 # and what is wrong: a dimension mismatch, no fluid region, a solid region, a hydrostatic gravity
 # other than constant/g's, an unknown term, walls fluidSPH is not compiled with, 'noSlip
-# extrapolated' (no wall distances), a periodic entry (no periodic axes), -dryRun with
-# -parallel, -dryRun for another application; and a blow-up: a particle that crossed a wall.
+# extrapolated' without a wall region, a wallSuction that is not a switch, the square duct's
+# periodic axis off the dx lattice, shorter than 4 h, a wall ending at its face, a fluid region
+# cut by it, a periodic entry that is not a sub-dictionary, -dryRun with -parallel, -dryRun for
+# another application; and a blow-up: a particle that crossed a wall.
 # Usage: badInputs.sh BIN_DIR TUTORIALS_DIR CASE3D_DIR WORK_DIR
 set -u
 here=$(cd "$(dirname "$0")" && pwd)
@@ -50,13 +52,24 @@ check termNotCompiled "$T" fluidSPH "" "key 'kernelCorrection'" "compiled withou
       "echo 'kernelCorrection on;' >> $S"
 check ghostWalls "$T" fluidSPH "" "key 'wallModel'" "compiled with wallModel boundaryParticles" \
       "sed -i 's/^wallModel .*/wallModel ghostParticles;/' $S"
-check noSlipExtrapolated "$T" fluidSPH "" "system/sphSchemes" "noSlip extrapolated' needs the distances" \
-      "echo 'noSlip extrapolated;' >> $S"
+D=$tutorials/squareDuct
+check noSlipNoWall "$D" fluidSPH "" "key 'noSlip'" "noSlip extrapolated' extrapolates the velocity into the walls: constant/geometryDict has no wall" \
+      "python3 -c \"s=open('$G').read(); open('$G','w').write(s[:s.index('    duct')] + '}\\\\n')\""
+check wallSuctionWord "$D" fluidSPH "" "key 'wallSuction'" "switch" \
+      "sed -i 's/^wallSuction .*/wallSuction maybe;/' $S"
+check periodOffLattice "$D" fluidSPH "" "geometryDict\", line 22, key 'x'" "not a whole multiple of dx" \
+      "sed -i 's/(0 3e-4);/(0 3.2e-4);/' $G"
+check periodShort "$D" fluidSPH "" "geometryDict\", line 22, key 'x'" "shorter than two kernel supports" \
+      "sed -i 's/(0 3e-4);/(0 2.5e-4);/; s/max (3e-4 1e-3 1e-3)/max (2.5e-4 1e-3 1e-3)/' $G"
+check wallEndsAtFace "$D" fluidSPH "" "key 'duct'" "reaches a periodic face .x. but does not continue" \
+      "sed -i 's/min (-1e-3 /min (0 /g' $G"
+check regionCutByFace "$D" fluidSPH "" "key 'water'" "region 'water' crosses a periodic face" \
+      "sed -i 's/max (3e-4 1e-3 1e-3)/max (4e-4 1e-3 1e-3)/; s/min (0 0 0); max/min (1e-4 0 0); max/' $G"
 # A blow-up: the guard stops a fluid particle that went into a wall region (the density band and
 # the time-step floor widened so that they do not stop it first).
 check wallCrossing "$T" fluidSPH "" "blew up" "fluid\) failed: the particle crossed a wall" \
       "cp '$here/wallImpact.geometryDict' $G && echo 'value (0 0);' > constant/g && sph_set constant/equationOfState c0 40 && sph_set system/controlDict endTime 0.05 && echo 'minDeltaT 0;' >> system/controlDict && echo 'densityBand (0.1 10);' >> $S && sph_set $S densityDiffusion 0 && sph_set $S interfaceDensity fixed"
-check periodic "$T" fluidSPH "" "key 'periodic'" "unknown keyword 'periodic'" \
+check periodicNotDict "$T" fluidSPH "" "key 'periodic'" "periodic expects a sub-dictionary" \
       "sed -i 's/^dx .*/&\\nperiodic (x);/' $G"
 check dryRunParallel "$T" fluidSPH "-dryRun -parallel" "-dryRun" "without -parallel" true
 check dryRunOtherApp "$tutorials/damBreak" damBreakSPH "-dryRun" "unknown option '-dryRun'" "." true

@@ -156,7 +156,7 @@ public:
         setups::logModel<Model>(scene.terms(), settings_.timeIntegration);
         std::printf("Fluid   : %dD, dx %g m, h = %g dx; speed scale %g m/s (%s), Mach %g\n", Dim,
                     dx_, settings_.hOverDx, uRef_,
-                    channel >= std::max(speed, front)
+                    channel > 0 && channel >= std::max(speed, front)
                         ? "g D^2 / (8 nu), g along the periodic axes, D the narrowest width across"
                     : front >= speed ? "2 sqrt(|g| H), H the fluid's height"
                                      : "initial velocity",
