@@ -238,6 +238,29 @@ bool holdsStl(const Dictionary& d)
     return false;
 }
 
+// The shapes of the wall regions, those built with an STL surface left out and named in
+// 'skipped' (if given): what insideWalls and wallDistance test at every step.
+template <int Dim>
+std::vector<std::shared_ptr<const Shape<Dim>>>
+wallShapes(const Dictionary& regionsDict, const fs::path& caseDir,
+           std::vector<std::string>* skipped)
+{
+    std::vector<std::shared_ptr<const Shape<Dim>>> walls;
+    for (const auto& name : regionsDict.keys())
+    {
+        if (!regionsDict.isDict(name) ||
+            regionsDict.subDict(name).getOrDefault<std::string>("type", "") != "wall")
+            continue;
+        if (holdsStl(regionsDict.subDict(name)))
+        {
+            if (skipped) skipped->push_back(name);
+            continue;
+        }
+        walls.emplace_back(readRegion<Dim>(regionsDict, name, caseDir).shape);
+    }
+    return walls;
+}
+
 // A lattice point's integer indices as one key (each index within +-2^20).
 template <int Dim>
 std::uint64_t latticeKey(const std::array<long, Dim>& i)
@@ -517,23 +540,9 @@ template <int Dim>
 std::function<bool(const Vec<Dim>&)>
 GeometryDict::insideWalls(std::vector<std::string>* skipped, Real depth) const
 {
-    const Dictionary& regionsDict = dict_.subDict("regions");
-    std::vector<std::shared_ptr<const Shape<Dim>>> walls;
+    const auto walls = wallShapes<Dim>(dict_.subDict("regions"), caseDir_, skipped);
     std::vector<Bounds<Dim>> boxes;
-    for (const auto& name : regionsDict.keys())
-    {
-        if (!regionsDict.isDict(name) ||
-            regionsDict.subDict(name).getOrDefault<std::string>("type", "") != "wall")
-            continue;
-        if (holdsStl(regionsDict.subDict(name)))
-        {
-            if (skipped) skipped->push_back(name);
-            continue;
-        }
-        Region<Dim> r = readRegion<Dim>(regionsDict, name, caseDir_);
-        boxes.push_back(r.shape->bounds());
-        walls.emplace_back(std::move(r.shape));
-    }
+    for (const auto& w : walls) boxes.push_back(w->bounds());
     if (walls.empty()) return {};
     return [walls, boxes, depth](const Vec<Dim>& x) {
         for (std::size_t w = 0; w < walls.size(); ++w)
@@ -548,20 +557,7 @@ template <int Dim>
 std::function<Real(const Vec<Dim>&)>
 GeometryDict::wallDistance(std::vector<std::string>* skipped) const
 {
-    const Dictionary& regionsDict = dict_.subDict("regions");
-    std::vector<std::shared_ptr<const Shape<Dim>>> walls;
-    for (const auto& name : regionsDict.keys())
-    {
-        if (!regionsDict.isDict(name) ||
-            regionsDict.subDict(name).getOrDefault<std::string>("type", "") != "wall")
-            continue;
-        if (holdsStl(regionsDict.subDict(name)))
-        {
-            if (skipped) skipped->push_back(name);
-            continue;
-        }
-        walls.emplace_back(readRegion<Dim>(regionsDict, name, caseDir_).shape);
-    }
+    const auto walls = wallShapes<Dim>(dict_.subDict("regions"), caseDir_, skipped);
     if (walls.empty()) return {};
     return [walls](const Vec<Dim>& x) {
         Real d = std::numeric_limits<Real>::max();

@@ -7,6 +7,7 @@
 #include <boost/test/unit_test.hpp>
 
 #include "modules/damBreak/DamBreakParameters.hpp"
+#include "ExpectGeometryError.hpp"
 #include "sph/geometry/GeometryDict.hpp"
 #include "sph/geometry/StlSurface.hpp"
 
@@ -175,26 +176,6 @@ std::vector<int> types(const geometry::GeneratedParticles<Dim>& g)
     return t;
 }
 
-// The error names file (geometryDict), a line and the key, and says 'what'.
-void expectError(const std::function<void()>& f, int line, const std::string& key,
-                 const std::string& what)
-{
-    try
-    {
-        f();
-        BOOST_ERROR("no error for: " + what);
-    }
-    catch (const FatalError& e)
-    {
-        BOOST_TEST_CONTEXT(e.what())
-        {
-            BOOST_TEST(e.file().find("geometryDict") != std::string::npos);
-            BOOST_TEST(e.line() == line);
-            BOOST_TEST(e.key() == key);
-            BOOST_TEST(std::string(e.what()).find(what) != std::string::npos);
-        }
-    }
-}
 
 } // namespace
 

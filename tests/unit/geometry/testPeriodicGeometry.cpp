@@ -7,6 +7,7 @@
 #define BOOST_TEST_MODULE testPeriodicGeometry
 #include <boost/test/unit_test.hpp>
 
+#include "ExpectGeometryError.hpp"
 #include "sph/geometry/GeometryDict.hpp"
 
 #include <algorithm>
@@ -25,26 +26,6 @@ GeometryDict read(const std::string& text)
     return GeometryDict(io::Dictionary::fromString(text, "geometryDict"), ".");
 }
 
-// The error names geometryDict, the line and the key, and says 'what'.
-void expectError(const std::function<void()>& f, int line, const std::string& key,
-                 const std::string& what)
-{
-    try
-    {
-        f();
-        BOOST_ERROR("no error for: " + what);
-    }
-    catch (const FatalError& e)
-    {
-        BOOST_TEST_CONTEXT(e.what())
-        {
-            BOOST_TEST(e.file().find("geometryDict") != std::string::npos);
-            BOOST_TEST(e.line() == line);
-            BOOST_TEST(e.key() == key);
-            BOOST_TEST(std::string(e.what()).find(what) != std::string::npos);
-        }
-    }
-}
 
 // A duct along x of side 1 (dx 0.1), its period given, its walls' x range given.
 std::string duct(const std::string& period, const std::string& wallX, bool staggered)
