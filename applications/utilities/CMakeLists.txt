@@ -6,8 +6,8 @@ foreach(tool channelCompare ductCompare vtpToCsv sphListTimes sphProbe sphDictio
 endforeach()
 add_executable(hillCompare hillCompare/hillCompare.cpp)
 target_link_libraries(hillCompare PRIVATE sphModules)
-set(SPH_UTILITIES channelCompare ductCompare hillCompare vtpToCsv sphListTimes sphProbe sphDictionary
-                  sphParticles)
+set(SPH_UTILITIES channelCompare ductCompare hillCompare vtpToCsv sphListTimes sphProbe
+                  sphDictionary sphParticles)
 set_target_properties(${SPH_UTILITIES} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 install(TARGETS ${SPH_UTILITIES} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 # The Python module (python/sphsuite: a .pvd as numpy arrays by time), installed beside bin/
