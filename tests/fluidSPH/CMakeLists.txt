@@ -28,8 +28,13 @@ if(SPH_WITH_MPI)
              COMMAND ${PROJECT_SOURCE_DIR}/tests/parallel/parallelIdentical.sh ${CMAKE_BINARY_DIR}/bin
                      ${CMAKE_CURRENT_SOURCE_DIR}/damBreak3D ${fluidWork}/parallel3D
                      0.01 ${MPIEXEC_EXECUTABLE} fluidSPH "bisection bisection bisection")
-    set_tests_properties(fluidSPH_parallelIdentical2D fluidSPH_parallelIdentical3D PROPERTIES
-                         LABELS parallel TIMEOUT 300)
+    # the square duct: a periodic axis and the wall distances of 'noSlip extrapolated'
+    add_test(NAME fluidSPH_parallelIdenticalDuct
+             COMMAND ${PROJECT_SOURCE_DIR}/tests/parallel/parallelIdentical.sh ${CMAKE_BINARY_DIR}/bin
+                     ${PROJECT_SOURCE_DIR}/tutorials/squareDuct ${fluidWork}/parallelDuct
+                     0.01 ${MPIEXEC_EXECUTABLE} fluidSPH "bisection bisection bisection")
+    set_tests_properties(fluidSPH_parallelIdentical2D fluidSPH_parallelIdentical3D
+                         fluidSPH_parallelIdenticalDuct PROPERTIES LABELS parallel TIMEOUT 300)
 endif()
 # The tutorial and the 3D case for a few steps (smoke), and on 1 and 2 threads byte for byte.
 foreach(fluidCase ${PROJECT_SOURCE_DIR}/tutorials/fluidDamBreak2D
