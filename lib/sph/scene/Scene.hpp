@@ -15,8 +15,9 @@
 //      sums all listed pair terms over its neighbours, then adds the per-particle and finish
 //      terms. Each particle writes only its own rates, so OpenMP needs no atomics and results
 //      are bit-identical for any thread count. A particle that does not move sums only the
-//      density terms (or nothing, when its density is fixed), as its material says; W(r) is
-//      evaluated only when a term that is on needs it.
+//      density terms (or nothing, when its density is fixed), as its material says; the loop
+//      is compiled for the terms the case switches on (TermList::withActive: a term that is
+//      off costs nothing per pair) and evaluates W(r) only when one of those needs it.
 #pragma once
 
 #include "sph/core/FatalError.hpp"
@@ -121,44 +122,8 @@ public:
                 f.transportOffset = updateTransportOffset();
         rates_.resize(particles_.realCount());
         const Real support2 = kernel_.support() * kernel_.support();
-        const bool wantsW = Terms::needsW && terms_.wantsW();
-
-        forEachNeighbourhood(cells_, particles_.realCount(), [&](std::size_t i, const auto& near) {
-            const materials::PairSums sums = material_.pairSums(particles_, i);
-            if (sums == materials::PairSums::None)
-            {
-                rates_[i] = SceneRates{};
-                return;
-            }
-            const bool all = sums == materials::PairSums::All;
-            SceneRates r = near.sumWithin(
-                f.x, domain_, f.x[i], support2, SceneRates{},
-                [&](SceneRates& sum, std::size_t j, const Vec<Dim>& rij, Real r2)
-                    SPH_LAMBDA_INLINE {
-                    // A particle that does not move sums only the terms that change its density.
-                    terms::PairGeometry<Dim> g;
-                    g.rij = rij;
-                    g.r2 = r2;
-                    g.r = std::sqrt(r2);
-                    g.gradW = kernel_.gradient(g.rij, g.r);
-                    if (!all)
-                    {
-                        terms_.densityPair(f, i, j, g, sum);
-                        return;
-                    }
-                    if constexpr (Terms::needsW)
-                        if (wantsW) g.W = kernel_.value(g.r);
-                    terms_.pair(f, i, j, g, sum);
-                });
-            if (!all)
-            {
-                rates_[i] = r;
-                return;
-            }
-            terms_.particle(i, r);
-            terms_.finish(f, i, r);
-            rates_[i] = r;
-        });
+        // The loop is compiled for the terms this case switches on (TermList::withActive).
+        terms_.withActive([&](const auto& active) { pairLoop(f, support2, active); });
     }
 
     // Reorder the real particles by cell so neighbours sit close in memory (ids are kept; the
@@ -323,6 +288,47 @@ public:
     }
 
 private:
+    // The fused loop of computeRates over the terms that are on ('active').
+    template <class Active>
+    void pairLoop(const FieldView& f, Real support2, const Active& active)
+    {
+        forEachNeighbourhood(cells_, particles_.realCount(), [&](std::size_t i, const auto& near) {
+            const materials::PairSums sums = material_.pairSums(particles_, i);
+            if (sums == materials::PairSums::None)
+            {
+                rates_[i] = SceneRates{};
+                return;
+            }
+            const bool all = sums == materials::PairSums::All;
+            SceneRates r = near.sumWithin(
+                f.x, domain_, f.x[i], support2, SceneRates{},
+                [&](SceneRates& sum, std::size_t j, const Vec<Dim>& rij, Real r2)
+                    SPH_LAMBDA_INLINE {
+                    // A particle that does not move sums only the terms that change its density.
+                    terms::PairGeometry<Dim> g;
+                    g.rij = rij;
+                    g.r2 = r2;
+                    g.r = std::sqrt(r2);
+                    g.gradW = kernel_.gradient(g.rij, g.r);
+                    if (!all)
+                    {
+                        active.densityPair(f, i, j, g, sum);
+                        return;
+                    }
+                    if constexpr (Active::needsW) g.W = kernel_.value(g.r);
+                    active.pair(f, i, j, g, sum);
+                });
+            if (!all)
+            {
+                rates_[i] = r;
+                return;
+            }
+            terms_.particle(i, r);
+            terms_.finish(f, i, r);
+            rates_[i] = r;
+        });
+    }
+
     // v~ - v = dt/2 a_b of particle i from its last rates (Adami et al.'s half-step kick).
     Vec<Dim> transportOffsetOf(std::size_t i) const
     {

@@ -21,6 +21,13 @@
 //                                                   // if the particles lack what it needs
 // A term takes the most general field view and rate field it needs (FieldView<Dim>, Rates<Dim>,
 // XsphRate<Dim>, ...): the scene's composed record converts to each.
+//
+// A term with an active() switch that the case turns off costs nothing per pair: the scene's
+// loop runs inside withActive(fn), which asks each such term once and calls fn with an
+// ActiveTerms whose pair sums fold over the terms that are on only (and read W(r) only if one of
+// those needs it), fixed at compile time. For k switchable pair terms that is 2^k
+// instantiations of the loop, one of which runs; a term off by its own switch adds nothing
+// (its pair() returns first), so the sums are the same bit for bit.
 #pragma once
 
 #include "sph/terms/FieldView.hpp"
@@ -104,6 +111,13 @@ bool wantsW(const T& term)
     else return true;
 }
 
+// A pair term the case may switch off (it has active()): the loop is chosen by its switch.
+template <class T>
+constexpr bool switchable()
+{
+    return declares<T>(hook::pair) && HasActive<T>::value;
+}
+
 // The contract of one term with the scene's field view F and rate record R.
 template <class T, class F, int Dim, class R>
 constexpr bool checkTerm()
@@ -148,8 +162,47 @@ constexpr bool checkTerm()
 template <class... Terms>
 class TermList
 {
+    static_assert(sizeof...(Terms) <= 32, "TermList: at most 32 terms (one bit each in a mask)");
+
 public:
     static constexpr bool needsW = (detail::declares<Terms>(hook::needsW) || ... || false);
+
+    // The pair sums of the terms in bit set 'On' (bit k: the k-th listed term), for one loop.
+    template <unsigned On>
+    class ActiveTerms
+    {
+    public:
+        explicit ActiveTerms(const TermList& list) : list_(list) {}
+
+        // Whether a term that is on reads W(r): otherwise the loop skips the kernel value.
+        static constexpr bool needsW = TermList::needsWOf(On);
+
+        template <class F, int Dim, class R>
+        SPH_ALWAYS_INLINE void pair(const F& f, std::size_t i, std::size_t j,
+                                    const PairGeometry<Dim>& g, R& rates) const
+        {
+            list_.template pairAll<On>(f, i, j, g, rates, std::index_sequence_for<Terms...>{});
+        }
+
+        template <class F, int Dim, class R>
+        SPH_ALWAYS_INLINE void densityPair(const F& f, std::size_t i, std::size_t j,
+                                           const PairGeometry<Dim>& g, R& rates) const
+        {
+            list_.template densityPairAll<On>(f, i, j, g, rates,
+                                              std::index_sequence_for<Terms...>{});
+        }
+
+    private:
+        const TermList& list_;
+    };
+
+    // fn(active) with the ActiveTerms of this case's switches (see the header): the loop that
+    // fn runs is compiled for exactly the terms that are on.
+    template <class Fn>
+    void withActive(Fn&& fn) const
+    {
+        dispatch<0u, 0>(fn);
+    }
 
     // The contract of every listed term with the scene's field view F and rate record R
     // (compile time; see the header).
@@ -255,33 +308,60 @@ private:
         for (auto& k : T::keywords()) all.push_back(k);
     }
 
-    template <class F, int Dim, class R, std::size_t... I>
-    SPH_ALWAYS_INLINE void pairAll(const F& f, std::size_t i, std::size_t j, const PairGeometry<Dim>& g,
-                                   R& rates, std::index_sequence<I...>) const
+    using Tuple = std::tuple<Terms...>;
+    template <std::size_t K>
+    using TermAt = std::tuple_element_t<K, Tuple>;
+    static constexpr unsigned allOn = sizeof...(Terms) == 32 ? ~0u : (1u << sizeof...(Terms)) - 1;
+
+    static constexpr bool needsWOf(unsigned on)
     {
-        (pairOne(std::get<I>(terms_), f, i, j, g, rates), ...);
+        return needsWOf(on, std::index_sequence_for<Terms...>{});
+    }
+    template <std::size_t... I>
+    static constexpr bool needsWOf(unsigned on, std::index_sequence<I...>)
+    {
+        return (((on >> I) & 1u && detail::declares<Terms>(hook::needsW)) || ... || false);
     }
 
-    template <class F, int Dim, class R, std::size_t... I>
+    // Term K onwards: a switchable term's bit from its switch, every other term's set.
+    template <unsigned On, std::size_t K, class Fn>
+    void dispatch(Fn& fn) const
+    {
+        if constexpr (K == sizeof...(Terms)) fn(ActiveTerms<On>(*this));
+        else if constexpr (!detail::switchable<TermAt<K>>()) dispatch<On | (1u << K), K + 1>(fn);
+        else if (std::get<K>(terms_).active()) dispatch<On | (1u << K), K + 1>(fn);
+        else dispatch<On, K + 1>(fn);
+    }
+
+    template <unsigned On = allOn, class F, int Dim, class R, std::size_t... I>
+    SPH_ALWAYS_INLINE void pairAll(const F& f, std::size_t i, std::size_t j,
+                                   const PairGeometry<Dim>& g, R& rates,
+                                   std::index_sequence<I...>) const
+    {
+        (pairOne<((On >> I) & 1u) != 0>(std::get<I>(terms_), f, i, j, g, rates), ...);
+    }
+
+    template <unsigned On = allOn, class F, int Dim, class R, std::size_t... I>
     SPH_ALWAYS_INLINE void densityPairAll(const F& f, std::size_t i, std::size_t j,
                                           const PairGeometry<Dim>& g, R& rates,
                                           std::index_sequence<I...>) const
     {
-        (densityPairOne(std::get<I>(terms_), f, i, j, g, rates), ...);
+        (densityPairOne<((On >> I) & 1u) != 0>(std::get<I>(terms_), f, i, j, g, rates), ...);
     }
 
-    template <class T, class F, int Dim, class R>
+    // Term 'term' if it is on in this loop ('on') and has the hook.
+    template <bool on, class T, class F, int Dim, class R>
     SPH_ALWAYS_INLINE static void pairOne(const T& term, const F& f, std::size_t i, std::size_t j,
                                           const PairGeometry<Dim>& g, R& rates)
     {
-        if constexpr (detail::declares<T>(hook::pair)) term.pair(f, i, j, g, rates);
+        if constexpr (on && detail::declares<T>(hook::pair)) term.pair(f, i, j, g, rates);
     }
 
-    template <class T, class F, int Dim, class R>
+    template <bool on, class T, class F, int Dim, class R>
     SPH_ALWAYS_INLINE static void densityPairOne(const T& term, const F& f, std::size_t i,
                                                  std::size_t j, const PairGeometry<Dim>& g, R& rates)
     {
-        if constexpr (detail::declares<T>(hook::changesDensity)) term.pair(f, i, j, g, rates);
+        if constexpr (on && detail::declares<T>(hook::changesDensity)) term.pair(f, i, j, g, rates);
     }
 
     template <class T, int Dim>

@@ -123,6 +123,63 @@ BOOST_AUTO_TEST_CASE(termListFusesTermsAndSkipsKernelValueWhenUnused)
     BOOST_TEST(List::names() == "continuity pressure Morris");
 }
 
+namespace
+{
+// A term with a switch that counts its pair calls: withActive must not call it when it is off.
+struct CountingTerm
+{
+    static constexpr const char* name = "counting";
+    static constexpr unsigned hooks = hook::pair | hook::needsW;
+    static std::vector<std::string> keywords() { return {}; }
+    bool on;
+    mutable int calls = 0;
+    bool active() const { return on; }
+    template <int Dim>
+    void pair(const FieldView<Dim>&, std::size_t, std::size_t, const PairGeometry<Dim>& g,
+              Rates<Dim>& r) const
+    {
+        ++calls;
+        if (!on) return;  // as every switchable term: off, it adds nothing
+        r.drhodt += g.W;
+    }
+};
+
+// The pair sums of 'list' for (0, 1) through withActive: its rates and whether it read W(r).
+template <class List>
+std::pair<Rates<2>, bool> activeSum(const List& list, const TwoParticles& c)
+{
+    Rates<2> r;
+    bool readsW = false;
+    list.withActive([&](const auto& active) {
+        readsW = std::decay_t<decltype(active)>::needsW;
+        active.pair(FieldView<2>(c.ps), 0, 1, c.geometry(0, 1), r);
+    });
+    return {r, readsW};
+}
+} // namespace
+
+BOOST_AUTO_TEST_CASE(withActiveSkipsTheTermsACaseSwitchesOff)
+{
+    // Approaching particles, so the artificial viscosity adds to dv/dt when it is on.
+    TwoParticles c(Vec<2>(1.0, 0.4), Vec<2>(0.3, 0), Vec<2>(-0.2, 0.1), 50.0, 80.0);
+    using List = TermList<ContinuityEquation, ArtificialViscosity, CountingTerm>;
+    for (bool viscous : {false, true})
+        for (bool counting : {false, true})
+        {
+            const ArtificialViscosity av(viscous ? 0.5 : 0.0, 0.0, 10.0, c.W.h());
+            const List list(ContinuityEquation{}, av, CountingTerm{counting});
+            const auto [r, readsW] = activeSum(list, c);
+            BOOST_TEST(list.get<CountingTerm>().calls == (counting ? 1 : 0));
+            BOOST_TEST(readsW == counting);  // the only term here that reads W(r)
+            // The same sums as every listed term's, bit for bit (an off term adds nothing).
+            Rates<2> all;
+            list.pair(FieldView<2>(c.ps), 0, 1, c.geometry(0, 1), all);
+            BOOST_TEST(r.drhodt == all.drhodt);
+            BOOST_TEST(r.dvdt == all.dvdt);
+            BOOST_TEST((r.dvdt.norm() > 0) == viscous);
+        }
+}
+
 BOOST_AUTO_TEST_CASE(artificialViscosityRemovesKineticEnergyOfApproachingPairOnly)
 {
     // Seed eqs. (16)-(17): Pi_ij > 0 only for approaching particles; the pair's kinetic energy
