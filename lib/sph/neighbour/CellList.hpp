@@ -12,6 +12,10 @@
 // around its own. r = 1 (3 x 3 cells of the support in 2D) tests 9 s^2 candidates for the
 // pi s^2 inside the support (35%); r = 2 (5 x 5 cells of half the support) 6.25 s^2 (50%),
 // fewer distance tests and fewer mispredicted branches for a few more cell ranges.
+//
+// Indices are 32-bit (CellIndex): a cell list of at most 2^32 - 1 particles (build() refuses
+// more), half the bytes a particle of 64-bit ones (cell starts, each particle's cell, the sorted
+// index), and the same order.
 #pragma once
 
 #include "sph/core/MemoryUse.hpp"
@@ -24,6 +28,7 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <limits>
 #include <string>
 #include <utility>
@@ -42,6 +47,9 @@ struct GlobalCellOrder
     Vec<Dim> lower, upper;                     // the global bounding box
     const std::vector<std::size_t>* order;     // a permutation of the n particles built
 };
+
+// The particle and cell indices a cell list stores.
+using CellIndex = std::uint32_t;
 
 template <int Dim, int Reach = 1>
 class CellList
@@ -63,6 +71,10 @@ public:
     void build(const std::vector<Vec<Dim>>& x, std::size_t n, const Domain<Dim>& domain,
                Real minCellSize, const GlobalCellOrder<Dim>* global = nullptr)
     {
+        if (n > std::numeric_limits<CellIndex>::max())
+            throw FatalError("cell list: " + std::to_string(n) + " particles, more than its " +
+                             "32-bit indices hold (" +
+                             std::to_string(std::numeric_limits<CellIndex>::max()) + ")");
         domain_ = domain;
         setUpGrid(x, n, minCellSize / Reach, global);
 
@@ -71,16 +83,19 @@ public:
         cellOf_.resize(n);
         for (std::size_t i = 0; i < n; ++i)
         {
-            cellOf_[i] = cellIndex(x[i]);
+            cellOf_[i] = static_cast<CellIndex>(cellIndex(x[i]));
             ++cellStart_[cellOf_[i] + 1];
         }
         for (std::size_t c = 0; c < nCells; ++c) cellStart_[c + 1] += cellStart_[c];
         sorted_.resize(n);
-        std::vector<std::size_t> fill(cellStart_.begin(), cellStart_.end() - 1);
+        std::vector<CellIndex> fill(cellStart_.begin(), cellStart_.end() - 1);
+        auto enter = [&](std::size_t i) {
+            sorted_[fill[cellOf_[i]]++] = static_cast<CellIndex>(i);
+        };
         if (global)
-            for (std::size_t i : *global->order) sorted_[fill[cellOf_[i]]++] = i;
+            for (std::size_t i : *global->order) enter(i);
         else
-            for (std::size_t i = 0; i < n; ++i) sorted_[fill[cellOf_[i]]++] = i;
+            for (std::size_t i = 0; i < n; ++i) enter(i);
     }
 
     std::size_t cellCount() const
@@ -91,7 +106,7 @@ public:
     }
     const std::array<int, Dim>& cellsPerAxis() const { return cells_; }
     std::size_t cellStart(std::size_t c) const { return cellStart_[c]; }
-    const std::vector<std::size_t>& sortedIndex() const { return sorted_; }
+    const std::vector<CellIndex>& sortedIndex() const { return sorted_; }
 
     MemoryGroup memoryUse() const
     {
@@ -282,9 +297,9 @@ private:
     Vec<Dim> origin_ = Vec<Dim>::Zero();
     Vec<Dim> size_ = Vec<Dim>::Ones();
     bool wraps_ = false;  // a periodic axis has fewer cells than the stencil is wide
-    std::vector<std::size_t> cellStart_;
-    std::vector<std::size_t> cellOf_;
-    std::vector<std::size_t> sorted_;
+    std::vector<CellIndex> cellStart_;
+    std::vector<CellIndex> cellOf_;
+    std::vector<CellIndex> sorted_;
 };
 
 } // namespace sph

@@ -96,7 +96,7 @@ private:
             }
     }
 
-    const std::size_t* sorted_;
+    const CellIndex* sorted_;
     std::array<std::pair<std::size_t, std::size_t>, Cells::stencilSize()> ranges_;
     int nRanges_;
 };

@@ -105,17 +105,43 @@ public:
     // Copy the real particles of 'other' into this set, reusing its storage (no ghosts).
     void copyRealFrom(const ParticleSet& other)
     {
+        copyStepStateFrom(other);
+        const std::size_t n = other.realCount_;
+        m.assign(other.m.begin(), other.m.begin() + n);
+        type.assign(other.type.begin(), other.type.begin() + n);
+        id.assign(other.id.begin(), other.id.begin() + n);
+    }
+
+    // The fields a time step changes, of the real particles of 'other', into this set's storage
+    // (no ghosts): x, v, rho, p and wallDistance (which the walls recompute from x). The mass,
+    // type and id, which a step leaves as they are, stay empty: withConstantsOf completes the
+    // set from the particles the step moved (BlowUpGuard's last good state, 20 bytes a particle
+    // fewer in 2D than a whole copy).
+    void copyStepStateFrom(const ParticleSet& other)
+    {
         const std::size_t n = other.realCount_;
         x.assign(other.x.begin(), other.x.begin() + n);
         v.assign(other.v.begin(), other.v.begin() + n);
         rho.assign(other.rho.begin(), other.rho.begin() + n);
         p.assign(other.p.begin(), other.p.begin() + n);
-        m.assign(other.m.begin(), other.m.begin() + n);
-        type.assign(other.type.begin(), other.type.begin() + n);
-        id.assign(other.id.begin(), other.id.begin() + n);
+        m.clear();
+        type.clear();
+        id.clear();
         ghostViscousVelocity.clear();
         wallDistance = other.wallDistance;
         realCount_ = n;
+    }
+
+    // This step state (copyStepStateFrom) with the mass, type and id of 'constants', which holds
+    // the same real particles in the same order (the set after the step): a whole set again.
+    ParticleSet withConstantsOf(const ParticleSet& constants) const
+    {
+        ParticleSet whole = *this;
+        const std::size_t n = realCount_;
+        whole.m.assign(constants.m.begin(), constants.m.begin() + n);
+        whole.type.assign(constants.type.begin(), constants.type.begin() + n);
+        whole.id.assign(constants.id.begin(), constants.id.begin() + n);
+        return whole;
     }
 
     void clearGhosts()
@@ -125,8 +151,10 @@ public:
     }
 
     // Reorder the real particles so that new index k holds old index order[k]
-    // (order is a permutation of [0, realCount())). Ghosts must have been cleared.
-    void permuteReal(const std::vector<std::size_t>& order)
+    // (order is a permutation of [0, realCount()), of any unsigned index type: a cell list's
+    // sorted index is 32-bit). Ghosts must have been cleared.
+    template <class Index>
+    void permuteReal(const std::vector<Index>& order)
     {
         permuteField(x, order);
         permuteField(v, order);
@@ -138,8 +166,8 @@ public:
         if (!wallDistance.empty()) permuteField(wallDistance, order);
     }
 
-    template <class T>
-    static void permuteField(std::vector<T>& field, const std::vector<std::size_t>& order)
+    template <class T, class Index>
+    static void permuteField(std::vector<T>& field, const std::vector<Index>& order)
     {
         std::vector<T> sorted(field.size());
         for (std::size_t k = 0; k < order.size(); ++k) sorted[k] = field[order[k]];

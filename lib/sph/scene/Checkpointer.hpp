@@ -373,10 +373,11 @@ public:
                          file.string() + ": correct the entry and continue with -restart.");
     }
 
-    // The state at 'at', before the step about to be taken, for a blow-up.
+    // The state at 'at', before the step about to be taken, for a blow-up: the fields a step
+    // changes (ParticleSet::copyStepStateFrom); the rest is the scene's when it is dumped.
     void keepLastGood(const RunPosition& at)
     {
-        lastGood_.particles.copyRealFrom(scene_.particles());
+        lastGood_.particles.copyStepStateFrom(scene_.particles());
         lastGood_.at = at;
         lastGood_.checkpointIndex = checkpointIndex_;
         lastGood_.written = writer_.written().size();
@@ -400,11 +401,14 @@ public:
         std::string look;
         const std::string app = control_.application;
         const Real goodTime = lastGood_.at.time;
+        // The step moved the particles it started from, in the same order (a blow-up stops the
+        // run before any re-sort).
+        const ParticleSet<Dim> good = lastGood_.particles.withConstantsOf(scene_.particles());
         try
         {
             io::VtpWriter dump(caseDir_, "blowUp", writer_.format());
             dump.setSmoothingLength(writer_.smoothingLength());
-            dump.write(lastGood_.particles, goodTime);
+            dump.write(good, goodTime);
             if (failedStepTaken) dump.write(scene_.particles(), at.time);
             look += "\n    To look: open " + (caseDir_ / "blowUp.pvd").string() + " in ParaView: " +
                     (failedStepTaken ? "time " + RunLog::exact(goodTime) +
@@ -429,7 +433,7 @@ public:
             d.writeIndex = lastGood_.at.writeIndex;
             d.writeInterval = control_.writeInterval;
             d.checkpointIndex = lastGood_.checkpointIndex;
-            saveParticles(lastGood_.particles, d);
+            saveParticles(good, d);
             d.state = lastGood_.state;
             const auto& w = writer_.written();
             for (std::size_t k = 0; k < lastGood_.written && k < w.size(); ++k)

@@ -141,7 +141,8 @@ public:
         Cells cl;  // the loop's own cells, so each row range is contiguous in memory
         cl.build(particles_.x, particles_.realCount(), domain_, kernel_.support());
         particles_.permuteReal(cl.sortedIndex());
-        material_.permute(cl.sortedIndex());
+        const auto& order = cl.sortedIndex();
+        material_.permute(std::vector<std::size_t>(order.begin(), order.end()));
         if (rates_.size() == particles_.realCount())
             ParticleSet<Dim>::permuteField(rates_, cl.sortedIndex());
     }
