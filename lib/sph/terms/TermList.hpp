@@ -102,15 +102,6 @@ struct HasActive : std::false_type {};
 template <class T>
 struct HasActive<T, std::void_t<decltype(std::declval<const T&>().active())>> : std::true_type {};
 
-// A term that needs W(r) and is switched on in this case (a term without active() always is).
-template <class T>
-bool wantsW(const T& term)
-{
-    if constexpr (!declares<T>(hook::needsW)) return false;
-    else if constexpr (HasActive<T>::value) return term.active();
-    else return true;
-}
-
 // A pair term the case may switch off (it has active()): the loop is chosen by its switch.
 template <class T>
 constexpr bool switchable()
@@ -248,14 +239,6 @@ public:
                                        const PairGeometry<Dim>& g, R& rates) const
     {
         densityPairAll(f, i, j, g, rates, std::index_sequence_for<Terms...>{});
-    }
-
-    // Whether some listed term needs W(r) in this case: with XSPH and artificial stress both off
-    // the loop skips the kernel value.
-    bool wantsW() const
-    {
-        return std::apply([](const auto&... term) { return (detail::wantsW(term) || ... || false); },
-                          terms_);
     }
 
     template <class R>
