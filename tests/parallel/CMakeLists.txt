@@ -56,8 +56,9 @@ if(SPH_WITH_MPI)
                            system/sphSchemes wallModel boundaryParticles)
     sph_parallel_identical(poiseuille poiseuille 2 poiseuilleSPH "bisection bisection simple3x1")
     # The hill: the bulk-velocity controller and the steady-state stop (loosened to fire at
-    # t = 0.23 s) from rank 0's gathered set; the predictor-corrector without the transport
-    # velocity (the tutorial's leapfrog and transport velocity do not run decomposed yet).
+    # t = 0.23 s) from rank 0's gathered set, with the predictor-corrector and no transport
+    # velocity; then the tutorial as shipped (leapfrog: the rates migrate with their particles;
+    # the transport velocity: its offsets cross to the halo), also restarted across counts.
     sph_parallel_identical(periodicHill periodicHill 0.5 periodicHillSPH
                            "bisection bisection simple3x1"
                            system/sphSchemes timeIntegration predictorCorrector
@@ -66,8 +67,16 @@ if(SPH_WITH_MPI)
                            constant/periodicHillProperties steadyState/bulkTolerance 0.5
                            constant/periodicHillProperties steadyState/forceTolerance 0.5
                            constant/periodicHillProperties steadyState/energyTolerance 0.5)
+    sph_parallel_identical(periodicHillTutorial periodicHill 0.1 periodicHillSPH
+                           "bisection bisection simple3x1")
+    add_test(NAME parallel_periodicHillRestart
+             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/parallelRestart.sh ${CMAKE_BINARY_DIR}/bin
+                     ${PROJECT_SOURCE_DIR}/tutorials/periodicHill
+                     ${SPH_TEST_WORK}/parallel/hillRestart 0.1 ${MPIEXEC_EXECUTABLE}
+                     periodicHillSPH)
     set_tests_properties(parallel_damBreakIdentical parallel_badInput parallel_restartAnyCount
                          parallel_couetteIdentical parallel_couettePlateIdentical
-                         parallel_poiseuilleIdentical PROPERTIES LABELS parallel TIMEOUT 300)
+                         parallel_poiseuilleIdentical parallel_periodicHillTutorialIdentical
+                         parallel_periodicHillRestart PROPERTIES LABELS parallel TIMEOUT 300)
     set_tests_properties(parallel_periodicHillIdentical PROPERTIES LABELS parallel TIMEOUT 600)
 endif()

@@ -2,8 +2,8 @@
 # A bad system/decomposeParDict under mpirun -np 2: one message (from rank 0) naming the file and
 # the key, a non-zero exit of the job, no hang (CTest's TIMEOUT); the serial run ignores the file
 # (as OpenFOAM's solvers do without -parallel); an application that does not run decomposed
-# (the solid) refuses -parallel; what a decomposed run does not do yet (the hill tutorial's
-# leapfrog, then its transport velocity) is refused once.
+# (the solid) refuses -parallel; the hill tutorial (leapfrog, transport velocity) with blocks
+# that do not multiply to numberOfSubdomains is refused once.
 # Usage: parallelBadInput.sh BIN_DIR TUTORIALS_DIR WORK_DIR MPIEXEC
 set -u
 bin=$1 tutorials=$2 work=$3 mpiexec=$4
@@ -34,13 +34,10 @@ grep -q "decomposeParDict" log.method || { echo "FAIL: the message names no file
 "$bin/oscillatingPlateSPH" -parallel -case "$tutorials/oscillatingPlate" > log.solid 2>&1
 expectOnce "oscillatingPlateSPH -parallel" log.solid $? "does not run decomposed"
 cp -r "$tutorials/periodicHill" hill &&
-    printf 'numberOfSubdomains 2;\nmethod simple;\nsimpleCoeffs { n (2 1); }\n' \
+    printf 'numberOfSubdomains 2;\nmethod simple;\nsimpleCoeffs { n (3 1); }\n' \
         > hill/system/decomposeParDict
 "$mpiexec" --oversubscribe -np 2 "$bin/periodicHillSPH" -parallel -case hill > log.hill 2>&1
-expectOnce "periodicHillSPH -parallel with its leapfrog" log.hill $? "leapfrog is not supported"
-sph_set hill/system/sphSchemes timeIntegration predictorCorrector
-"$mpiexec" --oversubscribe -np 2 "$bin/periodicHillSPH" -parallel -case hill > log.hillTv 2>&1
-expectOnce "periodicHillSPH -parallel with the transport velocity" log.hillTv $? \
-    "transport velocity is not supported"
+expectOnce "periodicHillSPH -parallel, blocks (3 1) for 2 subdomains" log.hill $? \
+    "the blocks multiply to 3"
 [ $status = 0 ] && echo "parallel bad input: reported once, exit non-zero: OK"
 exit $status

@@ -1,6 +1,6 @@
 #!/bin/bash
 # Checkpoints of a decomposed run restart on any process count and continue bit-identically.
-# The reference: damBreakSPH serially, uninterrupted, to END (four writes, re-sorted every 7
+# The reference: APP (default damBreakSPH) serially, uninterrupted, to END (four writes, re-sorted every 7
 # steps, a checkpoint every 5 steps). The same case on 3 processes to END/2 (a write time)
 # writes its periodic checkpoints and the last; from that last one the run continues to END
 # serially (no -parallel), on 1, 2 and 4 (oversubscribed) processes, and on 2 processes from
@@ -9,9 +9,10 @@
 # decomposed run: SIGTERM sent to one process (rank 1) and 'stopAt writeNow' in the running
 # case's controlDict (read by rank 0): every process stops after the same step, the checkpoint
 # is written, and the run continued from it on 2 processes is again byte-identical.
-# Usage: parallelRestart.sh BIN_DIR TUTORIAL_DIR WORK_DIR END MPIEXEC
+# A tutorial without a system/decomposeParDict gets one (recursive bisection).
+# Usage: parallelRestart.sh BIN_DIR TUTORIAL_DIR WORK_DIR END MPIEXEC [APP]
 set -u
-bin=$1 tutorial=$2 work=$3 end=$4 mpiexec=$5
+bin=$1 tutorial=$2 work=$3 end=$4 mpiexec=$5 app=${6:-damBreakSPH}
 source "$(dirname "$0")/../../validation/bin/caseFunctions"
 export OMP_NUM_THREADS=1 OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 rm -rf "$work" && mkdir -p "$work" && cd "$work" || exit 1
@@ -25,13 +26,15 @@ prepare() {  # prepare RUN PROCESSES
     sph_setEntry "$1/system/controlDict" checkpointControl timeStep
     sph_setEntry "$1/system/controlDict" checkpointInterval 5
     sph_set "$1/system/sphSchemes" reorderInterval 7
+    [ -f "$1/system/decomposeParDict" ] ||
+        printf 'numberOfSubdomains 1;\nmethod recursiveBisection;\n' > "$1/system/decomposeParDict"
     sph_set "$1/system/decomposeParDict" numberOfSubdomains "$2"
 }
 runOn() {  # runOn PROCESSES RUN ARGS...: 0 processes is the serial binary without -parallel
     local np=$1 c=$2
     shift 2
-    if [ "$np" = 0 ]; then "$bin/damBreakSPH" -case "$c/case" "$@" > "log.$c" 2>&1
-    else "$mpiexec" --oversubscribe -np "$np" "$bin/damBreakSPH" -parallel -case "$c/case" "$@" \
+    if [ "$np" = 0 ]; then "$bin/$app" -case "$c/case" "$@" > "log.$c" 2>&1
+    else "$mpiexec" --oversubscribe -np "$np" "$bin/$app" -parallel -case "$c/case" "$@" \
         > "log.$c" 2>&1
     fi
 }
@@ -103,7 +106,7 @@ stopAfterCheckpoint() {
     if [ "$how" = signal ]; then
         # mpirun's children are the ranks (in rank order of their start); rank 1 by its rank
         # variable.
-        for pid in $(pgrep -P "$(pgrep -P $job)" damBreakSPH); do
+        for pid in $(pgrep -P "$(pgrep -P $job)" "$app"); do
             grep -qz '^OMPI_COMM_WORLD_RANK=1$' /proc/$pid/environ && kill -TERM $pid
         done
     else
@@ -136,5 +139,5 @@ for how in signal writeNow; do
     compare $c "stopped on 3 by $how, continued on 2" $([ $how = writeNow ] && echo extraWrite)
 done
 [ $status = 0 ] &&
-    echo "parallel restart: written on 3, continued on 1, 2, 4 and serially, bit-identical: OK"
+    echo "parallel restart ($app): written on 3, continued on 1, 2, 4 and serially, bit-identical: OK"
 exit $status

@@ -72,8 +72,7 @@ public:
             schemes.fatal("noSlip", "'noSlip extrapolated' needs boundary-particle walls (wallModel "
                                     "boundaryParticles); ghost walls are no-slip by construction");
         if (args.parallel())
-            decomposition_ = setups::readDecomposition(files, settings_,
-                                                         settings_.timeIntegration, Model::dim);
+            decomposition_ = setups::readDecomposition(files, Model::dim);
     }
 
     // The scene's type depends on the case's wallModel: it is built here, for the Model with

@@ -59,8 +59,7 @@ public:
             eosDict.fatal("p0", "a free surface needs p0 = 0 (a background pressure would push the "
                                 "surface particles apart)");
         if (args.parallel())
-            decomposition_ = setups::readDecomposition(files, settings_,
-                                                         settings_.timeIntegration, Model::dim);
+            decomposition_ = setups::readDecomposition(files, Model::dim);
     }
 
     void setUp()

@@ -68,8 +68,7 @@ public:
         dx_ = geometry_.dx();
         h_ = settings_.hOverDx * dx_;
         if (args.parallel())
-            decomposition_ = setups::readDecomposition(files, settings_,
-                                                         settings_.timeIntegration, Dim);
+            decomposition_ = setups::readDecomposition(files, Dim);
     }
 
     void setUp()

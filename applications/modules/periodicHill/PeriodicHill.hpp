@@ -143,8 +143,7 @@ public:
         mach_ = setups::checkedMach(files.dict("constant/equationOfState"), fluid.c0, uRef_,
                                     "the peak speed 1.5 U_b = " + str(uRef_));
         if (args.parallel())
-            decomposition_ = setups::readDecomposition(files, settings_,
-                                                         settings_.timeIntegration, Model::dim);
+            decomposition_ = setups::readDecomposition(files, Model::dim);
     }
 
     void setUp()

@@ -13,6 +13,7 @@
 #pragma once
 
 #include "sph/core/FatalError.hpp"
+#include "sph/io/Checkpoint.hpp"
 #include "sph/io/VtpWriter.hpp"
 #include "sph/parallel/Communicator.hpp"
 #include "sph/particles/ParticleSet.hpp"
@@ -23,6 +24,7 @@
 #include <limits>
 #include <map>
 #include <optional>
+#include <set>
 #include <string>
 #include <utility>
 #include <vector>
@@ -125,6 +127,16 @@ public:
             gather();
             return whole_;
         };
+        loop.processes.wholeState = [this, &comm](const io::StateMap& own) {
+            io::StateMap whole;
+            for (const std::string& key : unionOfKeys(comm, own))
+            {
+                const auto entry = own.find(key);
+                whole[key] = distribution_->gatherValues(entry == own.end() ? std::vector<double>{}
+                                                                            : entry->second);
+            }
+            return whole;
+        };
         loop.processes.countsOverProcesses = [&comm](const TypeCounts& here) {
             return summed(comm, here);
         };
@@ -154,6 +166,29 @@ private:
             if (counts[t] > 0)
                 total[static_cast<std::int64_t>(t)] = static_cast<std::size_t>(counts[t]);
         return total;
+    }
+
+    // The keys of every process's 'state', in order, on every process (a process that owns no
+    // particle may have no entry for a per-particle field).
+    static std::vector<std::string> unionOfKeys(const Communicator& comm, const io::StateMap& state)
+    {
+        std::vector<double> names;
+        for (const auto& entry : state)
+        {
+            for (char c : entry.first) names.push_back(static_cast<double>(c));
+            names.push_back('\n');
+        }
+        std::string all;
+        for (const auto& buffer : comm.gatherToMaster(names))
+            for (double c : buffer) all += static_cast<char>(c);
+        std::set<std::string> keys;
+        std::string key;
+        for (char c : comm.broadcast(all))
+        {
+            if (c != '\n') key += c;
+            else keys.insert(std::exchange(key, std::string()));
+        }
+        return {keys.begin(), keys.end()};
     }
 
     static long maxOf(const Communicator& comm, long x)

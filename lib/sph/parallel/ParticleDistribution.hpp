@@ -24,6 +24,10 @@
 // Each cell has one owner at each sortByCell (ownership by the cells of that sort's grid), so a
 // cell's rank order is local. Between sorts, particles that leave their owner's cells migrate
 // (migrate()), ownership still read on the last sort's grid.
+// What a scene keeps per particle outside the ParticleSet travels with it ('carried': the rates
+// the leapfrog's next kick and the transport velocity's next offset read), and a field the
+// terms read at neighbours goes into the halo with the particles ('alongside': the transport
+// velocity's offsets); both are records of doubles (Vec, Tensor, a rate record), sent as bytes.
 //
 // Usage (Scene's hooks, parallel/README.md):
 //   distribution.distributeReplicated(ps, domain, support);  // every process built the whole set
@@ -44,6 +48,7 @@
 #include <algorithm>
 #include <array>
 #include <cstdint>
+#include <cstring>
 #include <limits>
 #include <numeric>
 #include <string>
@@ -83,47 +88,62 @@ public:
     // keeps its own cells' particles (keys: the array index), ordered as the serial sort does;
     // 'sort' false (a restart: the set is a checkpoint's, in the serial run's order): in the
     // order they have, their keys the array index.
+    // 'carried' (may be null): one value per particle of the whole set, kept with its particle.
+    template <class T = double>
     void distributeReplicated(ParticleSet<Dim>& ps, const Domain<Dim>& domain, Real support,
-                              bool sort = true)
+                              bool sort = true, std::vector<T>* carried = nullptr)
     {
         clearHalo(ps);
+        const bool carry = carries(ps, carried);
         keys_.resize(ps.realCount());
         std::iota(keys_.begin(), keys_.end(), std::int64_t{0});
         decompose(ps, domain, support, true);
         std::vector<std::size_t> mine;
         for (std::size_t i = 0; i < ps.realCount(); ++i)
             if (ownerOf(ps.x[i]) == comm_.rank()) mine.push_back(i);
-        keep(ps, mine);
-        if (sort) renumber(ps);
+        keep(ps, mine, carry ? carried : nullptr);
+        if (sort) renumber(ps, carry ? carried : nullptr);
     }
 
     // Scene::sortByCell across processes: re-decompose on the grid of the whole set, move each
     // particle to its cell's owner and order and renumber as the serial sort does.
-    void sortByCell(ParticleSet<Dim>& ps, const Domain<Dim>& domain, Real support)
+    template <class T = double>
+    void sortByCell(ParticleSet<Dim>& ps, const Domain<Dim>& domain, Real support,
+                    std::vector<T>* carried = nullptr)
     {
         clearHalo(ps);
         decompose(ps, domain, support);
-        migrate(ps);
-        renumber(ps);
+        migrate(ps, carried);
+        renumber(ps, carried && carried->size() == ps.realCount() ? carried : nullptr);
     }
 
-    // Send every own particle whose cell (on the last sort's grid) another process owns there.
-    void migrate(ParticleSet<Dim>& ps)
+    // Send every own particle whose cell (on the last sort's grid) another process owns there;
+    // 'carried' (may be null): one value per own particle, sent with it. Unless every process
+    // has one per own particle (they are a past evaluation's), it is emptied on every process.
+    template <class T = double>
+    void migrate(ParticleSet<Dim>& ps, std::vector<T>* carried = nullptr)
     {
         clearHalo(ps);
+        const bool carry = carries(ps, carried);
         const std::size_t p = static_cast<std::size_t>(comm_.size());
+        const std::size_t size = recordSize(ps) + (carry ? Bytes<T>::width : 0);
         std::vector<std::vector<double>> send(p);
         std::vector<std::size_t> stay;
         for (std::size_t i = 0; i < ps.realCount(); ++i)
         {
             const int owner = ownerOf(ps.x[i]);
             if (owner == comm_.rank()) stay.push_back(i);
-            else pack(ps, i, keys_[i], send[static_cast<std::size_t>(owner)]);
+            else
+            {
+                auto& buffer = send[static_cast<std::size_t>(owner)];
+                pack(ps, i, keys_[i], buffer);
+                if (carry) Bytes<T>::pack((*carried)[i], buffer);
+            }
         }
         const auto received = comm_.exchange(send);
-        keep(ps, stay);
+        keep(ps, stay, carry ? carried : nullptr);
         for (const auto& buffer : received)
-            for (std::size_t k = 0; k < buffer.size(); k += recordSize(ps))
+            for (std::size_t k = 0; k < buffer.size(); k += size)
             {
                 const Record r = unpack(buffer, k, ps);
                 ps.addReal(r.x, r.v, r.rho, r.m, static_cast<ParticleType>(r.type));
@@ -131,6 +151,7 @@ public:
                 ps.id.back() = r.id;
                 if (!ps.wallDistance.empty()) ps.wallDistance.push_back(r.wallDistance);
                 keys_.push_back(r.key);
+                if (carry) carried->push_back(Bytes<T>::unpack(buffer, k + recordSize(ps)));
             }
         // Own particles in key order (the order changes no sum; it keeps the arrays tidy).
         std::vector<std::size_t> order(keys_.size());
@@ -139,6 +160,7 @@ public:
                   [&](std::size_t a, std::size_t b) { return keys_[a] < keys_[b]; });
         ps.permuteReal(order);
         ParticleSet<Dim>::permuteField(keys_, order);
+        if (carry) ParticleSet<Dim>::permuteField(*carried, order);
     }
 
     // The other processes' particles within 'support' of this process's own, appended after the
@@ -147,8 +169,17 @@ public:
     // hold nothing but this process's wall images, made from its own particles after the last
     // halo was cleared (clearHalo, then GhostWalls::update): they stay, with their keys and
     // the serial run's ids, and go into the other processes' halos with the real particles.
-    void exchangeHalo(ParticleSet<Dim>& ps, Real support, const Domain<Dim>& domain)
+    // 'alongside' (may be null; every process alike): one value per own particle and own image
+    // (ps.size()), sent with them; the halo's are appended.
+    template <class T = double>
+    void exchangeHalo(ParticleSet<Dim>& ps, Real support, const Domain<Dim>& domain,
+                      std::vector<T>* alongside = nullptr)
     {
+        if (alongside && alongside->size() != ps.size())
+            throw FatalError("parallel halo: " + std::to_string(alongside->size()) +
+                             " values sent alongside " + std::to_string(ps.size()) +
+                             " particles and images");
+        const std::size_t size = recordSize(ps) + (alongside ? Bytes<T>::width : 0);
         haloKeys_.clear();
         const std::size_t n = ps.realCount(), p = static_cast<std::size_t>(comm_.size());
         keyImages(ps, n);
@@ -181,12 +212,14 @@ public:
                     const Real d = distanceToRange(ps.x[i][a], b[a], b[Dim + a], domain, a);
                     d2 += d * d;
                 }
-                if (d2 <= support2) pack(ps, i, keyOf(i), send[q]);
+                if (d2 > support2) continue;
+                pack(ps, i, keyOf(i), send[q]);
+                if (alongside) Bytes<T>::pack((*alongside)[i], send[q]);
             }
         }
         const auto received = comm_.exchange(send);
         for (const auto& buffer : received)
-            for (std::size_t k = 0; k < buffer.size(); k += recordSize(ps))
+            for (std::size_t k = 0; k < buffer.size(); k += size)
             {
                 const Record r = unpack(buffer, k, ps);
                 ps.x.push_back(r.x);
@@ -199,6 +232,7 @@ public:
                 ps.ghostViscousVelocity.push_back(r.viscous);
                 if (!ps.wallDistance.empty()) ps.wallDistance.push_back(r.wallDistance);
                 haloKeys_.push_back(r.key);
+                if (alongside) alongside->push_back(Bytes<T>::unpack(buffer, k + recordSize(ps)));
             }
     }
 
@@ -266,6 +300,36 @@ public:
         return whole;
     }
 
+    // Rank 0: 'values' (the same number per own particle on every process, e.g. Dim components
+    // of a rate) of the whole set, in the serial run's array order; the other ranks: empty.
+    std::vector<double> gatherValues(const std::vector<double>& values) const
+    {
+        const long total = comm_.sum(static_cast<long>(values.size()));
+        const long count = globalCount();
+        if (count == 0) return {};
+        const auto width = static_cast<std::size_t>(total / count);
+        if (static_cast<long>(width) * count != total ||
+            comm_.any(values.size() != width * keys_.size()))
+            throw FatalError("parallel gather: " + std::to_string(total) + " values are not " +
+                             "the same number per particle of " + std::to_string(count));
+        std::vector<double> mine;
+        mine.reserve(values.size() + keys_.size());
+        for (std::size_t i = 0; i < keys_.size(); ++i)
+        {
+            mine.push_back(static_cast<double>(keys_[i]));
+            mine.insert(mine.end(), values.begin() + i * width, values.begin() + (i + 1) * width);
+        }
+        const auto all = comm_.gatherToMaster(mine);
+        std::vector<double> whole;
+        if (!comm_.master()) return whole;
+        whole.resize(static_cast<std::size_t>(total));
+        for (const auto& buffer : all)
+            for (std::size_t k = 0; k < buffer.size(); k += 1 + width)
+                std::copy(buffer.begin() + k + 1, buffer.begin() + k + 1 + width,
+                          whole.begin() + static_cast<std::size_t>(buffer[k]) * width);
+        return whole;
+    }
+
     // The owner of a position: the owner of its cell on the last sort's grid (clamped to it).
     int ownerOf(const Vec<Dim>& x) const { return owners_[sortGrid_.cellIndex(x)]; }
 
@@ -308,6 +372,40 @@ private:
             d = std::min({d, outside(x - L), outside(x + L)});
         }
         return d;
+    }
+
+    // A carried or alongside value as doubles (its bytes; a record of doubles has no padding
+    // a reader could see).
+    template <class T>
+    struct Bytes
+    {
+        static_assert(sizeof(T) % sizeof(double) == 0, "a record of doubles");
+        static constexpr std::size_t width = sizeof(T) / sizeof(double);
+        static void pack(const T& value, std::vector<double>& out)
+        {
+            const std::size_t at = out.size();
+            out.resize(at + width);
+            std::memcpy(static_cast<void*>(out.data() + at), static_cast<const void*>(&value),
+                        sizeof(T));
+        }
+        static T unpack(const std::vector<double>& in, std::size_t k)
+        {
+            T value;
+            std::memcpy(static_cast<void*>(&value), static_cast<const void*>(in.data() + k),
+                        sizeof(T));
+            return value;
+        }
+    };
+
+    // Whether 'carried' holds one value per own particle on every process; if not, it is
+    // emptied on every process (the values no longer belong to the particles).
+    template <class T>
+    bool carries(const ParticleSet<Dim>& ps, std::vector<T>* carried) const
+    {
+        if (!carried) return false;
+        if (!comm_.any(carried->size() != ps.realCount())) return true;
+        carried->clear();
+        return false;
     }
 
     struct Record
@@ -358,8 +456,9 @@ private:
         return r;
     }
 
-    // Keep only the real particles 'which' (in that order), with their keys.
-    void keep(ParticleSet<Dim>& ps, const std::vector<std::size_t>& which)
+    // Keep only the real particles 'which' (in that order), with their keys and carried values.
+    template <class T>
+    void keep(ParticleSet<Dim>& ps, const std::vector<std::size_t>& which, std::vector<T>* carried)
     {
         const auto pick = [&](const auto& field) {
             std::decay_t<decltype(field)> out;
@@ -370,6 +469,7 @@ private:
         std::vector<Real> wallDistance;
         if (!ps.wallDistance.empty()) wallDistance = pick(ps.wallDistance);
         keys_ = pick(keys_);
+        if (carried) *carried = pick(*carried);
         ps.assignReal(pick(ps.x), pick(ps.v), pick(ps.rho), pick(ps.p), pick(ps.m), pick(ps.type),
                       pick(ps.id));
         ps.wallDistance = std::move(wallDistance);
@@ -415,8 +515,9 @@ private:
 
     // After decompose() and the migration to the cells' owners: order the own particles by
     // (cell, key) and give each the index the serial sort gives it: its cell's start in the
-    // whole set plus its rank within the cell.
-    void renumber(ParticleSet<Dim>& ps)
+    // whole set plus its rank within the cell. 'carried' (may be null) is ordered alike.
+    template <class T>
+    void renumber(ParticleSet<Dim>& ps, std::vector<T>* carried)
     {
         const std::size_t n = ps.realCount();
         std::vector<std::size_t> cell(n), order(n);
@@ -428,6 +529,7 @@ private:
         std::vector<long> start(cellCount_.size() + 1, 0);
         for (std::size_t c = 0; c < cellCount_.size(); ++c) start[c + 1] = start[c] + cellCount_[c];
         ps.permuteReal(order);
+        if (carried) ParticleSet<Dim>::permuteField(*carried, order);
         std::vector<std::int64_t> renumbered(n);
         for (std::size_t k = 0; k < n; ++k)
         {

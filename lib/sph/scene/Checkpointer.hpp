@@ -69,6 +69,9 @@ struct ProcessHooks
     // The whole set in the serial run's array order, on the writing process (a collective call;
     // the other processes get an empty set).
     std::function<const ParticleSet<Dim>&()> whole;
+    // The same of per-particle state (the integrator's: the leapfrog's rates), each entry the
+    // same number of values per own particle; the entries of all processes (a collective call).
+    std::function<io::StateMap(const io::StateMap&)> wholeState;
     // Per-type particle counts summed over all processes.
     std::function<std::map<std::int64_t, std::size_t>(const std::map<std::int64_t, std::size_t>&)>
         countsOverProcesses;
@@ -156,14 +159,15 @@ public:
     void restore(RunPosition& at)
     {
         const io::CheckpointData& d = *resume_;
-        if (processes_.keepOwn)  // decomposed: checked against the whole set, then distributed
+        // Decomposed: checked against the whole set, restored on it (the integrator's rates
+        // too), then distributed (below).
+        if (processes_.keepOwn)
         {
             const auto here = particlesPerType(scene_.particles());
             const auto counts = processes_.countsOverProcesses(here);
             const bool wallDistances =
                 processes_.maxLong(scene_.particles().wallDistance.empty() ? 0 : 1) != 0;
             scene_.particles() = restoreParticles<Dim>(d, counts, wallDistances);
-            processes_.keepOwn();
         }
         else scene_.particles() = restoreParticles<Dim>(d, scene_.particles());
         at.time = d.time;
@@ -195,6 +199,7 @@ public:
             throw FatalError(d.source, 0, "", "the checkpoint holds controller state ('" +
                                                   sceneState.begin()->first +
                                                   "', ...) that this application does not use");
+        if (processes_.keepOwn) processes_.keepOwn();
         lastCheckpointStep_ = at.step;
         log_ << "Restarting from " << d.source << ": time " << RunLog::exact(at.time)
              << ", step " << at.step << ", " << d.particleCount << " particles\n";
@@ -298,7 +303,11 @@ public:
         saveParticles(processes_.whole ? processes_.whole() : scene_.particles(), d);
         if (saveState_) d.state = saveState_();
         if constexpr (hasIntegratorState)
-            for (auto& entry : integrator_.saveState(scene_)) d.state.insert(std::move(entry));
+        {
+            io::StateMap own = integrator_.saveState(scene_);
+            if (processes_.wholeState) own = processes_.wholeState(own);
+            for (auto& entry : own) d.state.insert(std::move(entry));
+        }
         for (const auto& [t, f] : writer_.written())
         {
             d.writtenTimes.push_back(t);

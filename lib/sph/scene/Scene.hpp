@@ -105,20 +105,24 @@ public:
     {
         material_.updateState(particles_, terms_);
         // Domain decomposition: the walls' images of the own particles, then the halo (with the
-        // other processes' images), the cells in the serial order.
+        // other processes' images and the transport velocity's offsets), the cells in the
+        // serial order.
         if (distribution_) distribution_->clearHalo(particles_);
         boundary_.update(particles_, kernel_.support());
+        bool transport = false;
+        if constexpr (hasTransport)
+            transport = terms_.template fieldActive<Dim, terms::TransportRate>();
+        if (transport) updateTransportOffset();
         if (distribution_)
         {
-            distribution_->exchangeHalo(particles_, kernel_.support(), domain_);
+            distribution_->exchangeHalo(particles_, kernel_.support(), domain_,
+                                        transport ? &transportOffset_ : nullptr);
             distribution_->buildCells(cells_, particles_, domain_, kernel_.support());
         }
         else cells_.build(particles_.x, particles_.size(), domain_, kernel_.support());
         FieldView f = material_.fieldView(particles_);
         material_.beforePairs(particles_, cells_, domain_, kernel_, f);
-        if constexpr (hasTransport)
-            if (terms_.template fieldActive<Dim, terms::TransportRate>())
-                f.transportOffset = updateTransportOffset();
+        if (transport) f.transportOffset = transportOffset_.data();
         rates_.resize(particles_.realCount());
         const Real support2 = kernel_.support() * kernel_.support();
         const bool wantsW = Terms::needsW && terms_.wantsW();
@@ -166,10 +170,9 @@ public:
     // uses the rates).
     void sortByCell()
     {
-        if (distribution_)  // across processes (rates_ go: only the predictor-corrector runs so)
+        if (distribution_)  // across processes, the rates with their particles
         {
-            distribution_->sortByCell(particles_, domain_, kernel_.support());
-            rates_.clear();
+            distribution_->sortByCell(particles_, domain_, kernel_.support(), &rates_);
             return;
         }
         particles_.clearGhosts();
@@ -192,19 +195,18 @@ public:
         distribution.distributeReplicated(particles_, domain_, kernel_.support());
         rates_.clear();
     }
-    // keepOwnParticles: a restart gave every process the checkpoint's whole set; each keeps
-    // the particles of its own cells, in the checkpoint's order (not re-sorted: a serial
-    // restart does not sort either).
+    // keepOwnParticles: a restart gave every process the checkpoint's whole set (and the
+    // integrator its rates); each keeps the particles of its own cells, in the checkpoint's
+    // order (not re-sorted: a serial restart does not sort either). The rates travel with their
+    // particles: the leapfrog's next kick and the transport velocity's next offset read them.
     void keepOwnParticles()
     {
-        distribution_->distributeReplicated(particles_, domain_, kernel_.support(), false);
-        rates_.clear();
+        distribution_->distributeReplicated(particles_, domain_, kernel_.support(), false,
+                                            &rates_);
     }
     void migrate()
     {
-        if (!distribution_) return;
-        distribution_->migrate(particles_);
-        rates_.clear();
+        if (distribution_) distribution_->migrate(particles_, &rates_);
     }
     const Distribution* distribution() const { return distribution_; }
 
@@ -335,8 +337,9 @@ private:
     // move; a ghost's is its source's mirrored (the components across the walls it was
     // reflected in reversed, as the ghost's kinematic velocity), since the mirror image moves
     // with its source. Copied out of the rates because the loop overwrites those while it reads
-    // neighbours.
-    const Vec<Dim>* updateTransportOffset()
+    // neighbours. Decomposed: of the own particles and images, before the halo brings the
+    // other processes' (an image's source is still its local index then).
+    void updateTransportOffset()
     {
         const std::size_t n = particles_.size(), nReal = particles_.realCount();
         const std::size_t nRated = std::min(rates_.size(), nReal);
@@ -351,7 +354,6 @@ private:
                                              ? transportOffset_[source][a]
                                              : -transportOffset_[source][a];
         }
-        return transportOffset_.data();
     }
 
     ParticleSet<Dim> particles_;

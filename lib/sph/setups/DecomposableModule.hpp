@@ -39,27 +39,11 @@
 namespace sph::setups
 {
 
-// system/decomposeParDict for a 'dim'-dimensional run on this job's processes, and what a
-// decomposed run does not do yet (refused, not ignored): the leapfrog, whose rates carry over
-// from one step to the next, and the transport velocity, whose offsets come from the last
-// evaluation's rates and are read at the halo's particles (neither migrates nor crosses to
-// the halo yet).
-inline parallel::Decomposition readDecomposition(io::CaseFiles& files, const RunSettings& settings,
-                                                 const std::string& timeIntegration, int dim)
+// system/decomposeParDict for a 'dim'-dimensional run on this job's processes.
+inline parallel::Decomposition readDecomposition(io::CaseFiles& files, int dim)
 {
     const parallel::Communicator& comm = parallel::Communicator::world();
-    const io::Dictionary& dict = files.dict("system/decomposeParDict");
-    parallel::Decomposition d = parallel::Decomposition::read(dict, dim, comm.size());
-    if (timeIntegration != "predictorCorrector")
-        settings.schemes->fatal("timeIntegration", "timeIntegration " + timeIntegration +
-                                                       " is not supported by -parallel runs yet"
-                                                       " (predictorCorrector is)");
-    if (settings.schemes->found("transportVelocity") &&
-        settings.schemes->isDict("transportVelocity"))
-        settings.schemes->fatal("transportVelocity", "the transport velocity is not supported by "
-                                                     "-parallel runs yet; write "
-                                                     "'transportVelocity off;'");
-    return d;
+    return parallel::Decomposition::read(files.dict("system/decomposeParDict"), dim, comm.size());
 }
 
 // -parallel, at set-up: every process built the whole set; each keeps its own cells' particles
