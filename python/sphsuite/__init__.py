@@ -1,8 +1,10 @@
 """sphsuite: the output of a sphSuite run as numpy arrays, by time.
 
 A run writes VTK/<name>_NNNNNN.vtp per output time and a collection <name>.pvd listing them
-with their times (sph::io::VtpWriter). This module reads both with VTK's own Python readers
-(Debian's python3-vtk9, or ParaView's python3-paraview) and numpy:
+with their times (sph::io::VtpWriter); a decomposed run (-parallel) by default a .pvtp per time
+naming one .vtp piece per process, read here as one data set (its pieces one after the other).
+This module reads both with VTK's own Python readers (Debian's python3-vtk9, or ParaView's
+python3-paraview) and numpy:
 
     import sphsuite
     run = sphsuite.Series("tutorials/damBreak")   # a case folder or a .pvd file
@@ -23,7 +25,7 @@ import xml.etree.ElementTree as ElementTree
 
 import numpy
 from vtkmodules.util.numpy_support import vtk_to_numpy
-from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
+from vtkmodules.vtkIOXML import vtkXMLPPolyDataReader, vtkXMLPolyDataReader
 
 __all__ = ["Series", "Snapshot", "read_pvd", "read_vtp", "case_pvd"]
 
@@ -88,17 +90,20 @@ def read_pvd(pvd):
 
 
 class Snapshot:
-    """One .vtp file: points, point arrays (by name), field data (TimeValue, typeNames)."""
+    """One .vtp (or .pvtp) file: points, point arrays (by name), field data (TimeValue,
+    typeNames)."""
 
     def __init__(self, path):
         if not os.path.isfile(path):
             raise FileNotFoundError("%s: no such .vtp file" % path)
-        reader = vtkXMLPolyDataReader()
+        pieces = path.endswith(".pvtp")
+        reader = vtkXMLPPolyDataReader() if pieces else vtkXMLPolyDataReader()
         reader.SetFileName(path)
         reader.Update()
         poly = reader.GetOutput()
         if poly is None or poly.GetNumberOfPoints() == 0:
-            raise ValueError("%s: not a readable .vtp, or holds no points" % path)
+            raise ValueError("%s: not a readable %s, or holds no points"
+                             % (path, ".pvtp (or a piece is missing)" if pieces else ".vtp"))
         self.file = path
         self.points = vtk_to_numpy(poly.GetPoints().GetData()).astype(float)
         pd = poly.GetPointData()

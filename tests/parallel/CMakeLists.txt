@@ -74,9 +74,25 @@ if(SPH_WITH_MPI)
                      ${PROJECT_SOURCE_DIR}/tutorials/periodicHill
                      ${SPH_TEST_WORK}/parallel/hillRestart 0.1 ${MPIEXEC_EXECUTABLE}
                      periodicHillSPH)
-    set_tests_properties(parallel_damBreakIdentical parallel_badInput parallel_restartAnyCount
-                         parallel_couetteIdentical parallel_couettePlateIdentical
-                         parallel_poiseuilleIdentical parallel_periodicHillTutorialIdentical
-                         parallel_periodicHillRestart PROPERTIES LABELS parallel TIMEOUT 300)
+    # The default output of a decomposed run, one piece per process (.pvtp): read by the tools
+    # and python/sphsuite as the serial run's particles; continued on another count; by
+    # ParaView (pvbatch, label paraview, as tests/paraview: fails saying what is missing).
+    find_program(SPH_PYTHON3_PIECES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+    add_test(NAME parallel_pieces
+             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/parallelPieces.sh ${CMAKE_BINARY_DIR}/bin
+                     ${PROJECT_SOURCE_DIR}/tutorials/damBreak ${SPH_TEST_WORK}/parallel/pieces
+                     0.002 ${MPIEXEC_EXECUTABLE} ${SPH_PYTHON3_PIECES} ${PROJECT_SOURCE_DIR}/python)
+    add_test(NAME parallel_paraviewPieces
+             COMMAND ${CMAKE_COMMAND} -E env SPH_PARAVIEW_PYTHON=${CMAKE_BINARY_DIR}/paraview-python
+                     ${CMAKE_CURRENT_SOURCE_DIR}/paraviewPieces.sh ${CMAKE_BINARY_DIR}/bin
+                     ${PROJECT_SOURCE_DIR}/tutorials/damBreak
+                     ${SPH_TEST_WORK}/parallel/paraviewPieces ${MPIEXEC_EXECUTABLE})
+    set_tests_properties(parallel_paraviewPieces PROPERTIES LABELS "parallel;paraview"
+                         TIMEOUT 300)
+    set_tests_properties(parallel_pieces parallel_damBreakIdentical parallel_badInput
+                         parallel_restartAnyCount parallel_couetteIdentical
+                         parallel_couettePlateIdentical parallel_poiseuilleIdentical
+                         parallel_periodicHillTutorialIdentical parallel_periodicHillRestart
+                         PROPERTIES LABELS parallel TIMEOUT 300)
     set_tests_properties(parallel_periodicHillIdentical PROPERTIES LABELS parallel TIMEOUT 600)
 endif()

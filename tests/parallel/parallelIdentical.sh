@@ -2,8 +2,9 @@
 # An application decomposed against its serial run: a short tutorial run (END seconds, four
 # writes, re-sorted every 7 steps so particles migrate and the decomposition is cut again) run
 # serially and under mpirun -np 1, 2 and 3, each with the decomposition DECOMPOSITIONS names for
-# it (default: recursive bisection on 1 and 3, simple (2 1) on 2). Every .vtp, the .pvd and
-# every monitor CSV must be byte-identical to the serial run's. A tutorial without a
+# it (default: recursive bisection on 1 and 3, simple (2 1) on 2), its output gathered
+# (controlDict parallelOutput gathered; parallelPieces.sh checks the pieces). Every .vtp, the
+# .pvd and every monitor CSV must be byte-identical to the serial run's. A tutorial without a
 # system/decomposeParDict gets one.
 # Usage: parallelIdentical.sh BIN_DIR TUTORIAL_DIR WORK_DIR END MPIEXEC
 #                            [APP [DECOMPOSITIONS [FILE KEY VALUE]...]]
@@ -24,6 +25,7 @@ prepare() {  # prepare CASE
     sph_set "$1/system/controlDict" endTime "$end"
     sph_set "$1/system/controlDict" writeInterval "$(awk -v e="$end" 'BEGIN { print e / 4 }')"
     sph_set "$1/system/sphSchemes" reorderInterval 7
+    sph_setEntry "$1/system/controlDict" parallelOutput gathered  # the serial run's .vtp
     local k
     for ((k = 0; k + 2 < ${#entries[@]}; k += 3)); do
         sph_setEntry "$1/${entries[k]}" "${entries[k + 1]}" "${entries[k + 2]}" || exit 1

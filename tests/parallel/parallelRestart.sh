@@ -1,7 +1,7 @@
 #!/bin/bash
 # Checkpoints of a decomposed run restart on any process count and continue bit-identically.
-# The reference: APP (default damBreakSPH) serially, uninterrupted, to END (four writes, re-sorted every 7
-# steps, a checkpoint every 5 steps). The same case on 3 processes to END/2 (a write time)
+# The reference: APP (default damBreakSPH) serially, uninterrupted, to END (four writes,
+# re-sorted every 7 steps, a checkpoint every 5 steps). The same case on 3 processes to END/2 (a write time)
 # writes its periodic checkpoints and the last; from that last one the run continues to END
 # serially (no -parallel), on 1, 2 and 4 (oversubscribed) processes, and on 2 processes from
 # the periodic checkpoint before it (-restartFrom). Every .vtp, the .pvd and the monitor CSVs of
@@ -26,6 +26,7 @@ prepare() {  # prepare RUN PROCESSES
     sph_setEntry "$1/system/controlDict" checkpointControl timeStep
     sph_setEntry "$1/system/controlDict" checkpointInterval 5
     sph_set "$1/system/sphSchemes" reorderInterval 7
+    sph_setEntry "$1/system/controlDict" parallelOutput gathered  # the serial run's .vtp
     [ -f "$1/system/decomposeParDict" ] ||
         printf 'numberOfSubdomains 1;\nmethod recursiveBisection;\n' > "$1/system/decomposeParDict"
     sph_set "$1/system/decomposeParDict" numberOfSubdomains "$2"
@@ -139,5 +140,6 @@ for how in signal writeNow; do
     compare $c "stopped on 3 by $how, continued on 2" $([ $how = writeNow ] && echo extraWrite)
 done
 [ $status = 0 ] &&
-    echo "parallel restart ($app): written on 3, continued on 1, 2, 4 and serially, bit-identical: OK"
+    echo "parallel restart ($app): written on 3, continued on 1, 2, 4 and serially," \
+        "bit-identical: OK"
 exit $status

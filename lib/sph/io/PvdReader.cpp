@@ -6,6 +6,7 @@
 #include <vtkNew.h>
 #include <vtkXMLDataElement.h>
 #include <vtkXMLDataParser.h>
+#include <vtkXMLPPolyDataReader.h>
 #include <vtkXMLPolyDataReader.h>
 
 #include <algorithm>
@@ -62,15 +63,22 @@ vtkSmartPointer<vtkPolyData> readVtp(const fs::path& file)
 {
     std::error_code ec;
     if (!fs::is_regular_file(file, ec)) throw FatalError(file.string(), 0, "", "no such .vtp file");
-    vtkNew<vtkXMLPolyDataReader> reader;
+    // A decomposed run's .pvtp: its pieces, one after the other, read as one data set.
+    const bool pieces = file.extension() == ".pvtp";
+    vtkSmartPointer<vtkXMLReader> reader;
+    if (pieces) reader = vtkSmartPointer<vtkXMLPPolyDataReader>::New();
+    else reader = vtkSmartPointer<vtkXMLPolyDataReader>::New();
     reader->SetFileName(file.string().c_str());
     const int warnings = vtkObject::GetGlobalWarningDisplay();
     vtkObject::SetGlobalWarningDisplay(0);
     reader->Update();
     vtkObject::SetGlobalWarningDisplay(warnings);
-    vtkPolyData* poly = reader->GetOutput();
+    vtkSmartPointer<vtkPolyData> poly = vtkPolyData::SafeDownCast(reader->GetOutputDataObject(0));
     if (reader->GetErrorCode() != 0 || !poly || poly->GetNumberOfPoints() == 0)
-        throw FatalError(file.string(), 0, "", "not a readable .vtp file, or it holds no points");
+        throw FatalError(file.string(), 0, "", std::string("not a readable ") +
+                                                   (pieces ? ".pvtp file (or a piece is missing)"
+                                                           : ".vtp file") +
+                                                   ", or it holds no points");
     return poly;
 }
 

@@ -15,7 +15,7 @@ RunControl RunControl::read(const Dictionary& d, const std::string& programName)
                  "safetyFactor", "deltaT", "maxDeltaT", "writeControl", "writeInterval",
                  "logInterval", "logClockInterval", "writeFormat", "writePrecision",
                  "timePrecision", "minDeltaT", "checkpointControl", "checkpointInterval",
-                 "outputName", "writeGhosts", "functions"});
+                 "outputName", "writeGhosts", "parallelOutput", "functions"});
     RunControl rc;
     rc.application = d.get<std::string>("application");
     if (rc.application != programName)
@@ -130,6 +130,8 @@ RunControl RunControl::read(const Dictionary& d, const std::string& programName)
                                   "(blowUp.pvd); choose another name");
     }
     rc.writeGhosts = d.getOrDefault<bool>("writeGhosts", false);
+    if (d.found("parallelOutput"))
+        rc.gatheredOutput = d.getWord("parallelOutput", {"pieces", "gathered"}) == "gathered";
     // The entries are checked where the run builds them (functionObjects/FunctionObjectTable):
     // the valid types depend on the application.
     if (d.found("functions"))

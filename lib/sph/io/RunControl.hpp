@@ -34,6 +34,12 @@
 //   outputName      damBreak;     // the output's name: <outputName>.pvd and
 //                                 //   VTK/<outputName>_NNNNNN.vtp (default: the case folder's
 //                                 //   name); letters, digits, '_', '-', '.', '+', not blowUp
+//   parallelOutput  pieces;       // -parallel: pieces (default: each process writes its own
+//                                 //   particles, VTK/<name>_NNNNNN_<rank>.vtp, and the .pvd
+//                                 //   lists the .pvtp naming them) or gathered (one .vtp of the
+//                                 //   whole set in the serial order, written by rank 0: the
+//                                 //   serial run's file, byte for byte); a serial run writes
+//                                 //   .vtp either way
 //   writeGhosts     no;           // yes: the .vtp also holds the ghost particles (type 2) of a
 //                                 //   ghost-particle wall, rebuilt from the state written;
 //                                 //   refused where the case has no ghost particles
@@ -106,6 +112,7 @@ struct RunControl
     bool asciiOutput = false;  // writeFormat ascii
     std::string outputName;    // outputName; empty: the case folder's name
     bool writeGhosts = false;  // writeGhosts yes
+    bool gatheredOutput = false;  // parallelOutput gathered
     int writePrecision = 0;    // ascii: significant digits; 0 = all (round trip)
     bool restartRequired = false;  // -restart: a checkpoint must exist
     std::string restartFile;        // -restartFrom FILE

@@ -60,12 +60,15 @@ double roundToDigits(double v, int digits)
     return std::strtod(b, nullptr);
 }
 
-// The number NNNNNN of a listed file ".../<name>_NNNNNN.vtp", or -1.
+// The number NNNNNN of a listed file ".../<name>_NNNNNN.vtp" (or .pvtp), or -1.
 long fileNumber(const std::string& file)
 {
-    const auto dot = file.rfind(".vtp");
+    const auto dot = file.rfind('.');
+    if (dot == std::string::npos || (file.compare(dot, std::string::npos, ".vtp") != 0 &&
+                                     file.compare(dot, std::string::npos, ".pvtp") != 0))
+        return -1;
     const auto bar = file.rfind('_', dot);
-    if (dot == std::string::npos || bar == std::string::npos || dot == bar + 1) return -1;
+    if (bar == std::string::npos || dot == bar + 1) return -1;
     const std::string digits = file.substr(bar + 1, dot - bar - 1);
     if (digits.find_first_not_of("0123456789") != std::string::npos || digits.size() > 9)
         return -1;
@@ -140,9 +143,60 @@ void VtpWriter::addGhostsWith(std::function<void(ParticleSet<Dim>&)> addGhosts)
     else addGhosts3_ = std::move(addGhosts);
 }
 
+std::string VtpWriter::fileName(std::size_t number, const std::string& tail) const
+{
+    std::ostringstream name;
+    name << caseName_ << "_" << std::setw(6) << std::setfill('0') << number << tail;
+    return name.str();
+}
+
 template <int Dim>
 void VtpWriter::write(const ParticleSet<Dim>& ps, double time,
                       const std::vector<PointArray>& extra)
+{
+    const std::string name = fileName(nextNumber_, ".vtp");
+    writeState(ps, time, extra, caseDir_ / "VTK" / name);
+    written_.emplace_back(time, "VTK/" + name);
+    ++nextNumber_;
+    writePvd();
+}
+
+template <int Dim>
+void VtpWriter::writePiece(const ParticleSet<Dim>& ps, double time, std::size_t number,
+                           int piece)
+{
+    writeState(ps, time, {}, caseDir_ / "VTK" / fileName(number, "_" + std::to_string(piece) +
+                                                                    ".vtp"));
+}
+
+void VtpWriter::writePieces(double time, int pieces)
+{
+    std::ostringstream s;
+    s << "<?xml version=\"1.0\"?>\n"
+      << "<VTKFile type=\"PPolyData\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
+      << "  <PPolyData GhostLevel=\"0\">\n"
+      << "    <PPointData Vectors=\"U\">\n";
+    for (const auto& a : arrays_)
+        s << "      <PDataArray type=\"" << a.type << "\" Name=\"" << a.name
+          << "\" NumberOfComponents=\"" << a.components << "\"/>\n";
+    s << "    </PPointData>\n"
+      << "    <PPoints>\n"
+      << "      <PDataArray type=\"Float64\" Name=\"Points\" NumberOfComponents=\"3\"/>\n"
+      << "    </PPoints>\n";
+    for (int k = 0; k < pieces; ++k)
+        s << "    <Piece Source=\"" << fileName(nextNumber_, "_" + std::to_string(k) + ".vtp")
+          << "\"/>\n";
+    s << "  </PPolyData>\n</VTKFile>\n";
+    const std::string name = fileName(nextNumber_, ".pvtp");
+    writeFileAtomically(caseDir_ / "VTK" / name, s.str());
+    written_.emplace_back(time, "VTK/" + name);
+    ++nextNumber_;
+    writePvd();
+}
+
+template <int Dim>
+void VtpWriter::writeState(const ParticleSet<Dim>& ps, double time,
+                           const std::vector<PointArray>& extra, const fs::path& path)
 {
     const auto& addGhosts = [this]() -> const std::function<void(ParticleSet<Dim>&)>& {
         if constexpr (Dim == 2) return addGhosts2_;
@@ -150,18 +204,18 @@ void VtpWriter::write(const ParticleSet<Dim>& ps, double time,
     }();
     if (!addGhosts)
     {
-        writeParticles(ps, ps.realCount(), time, extra);
+        writeParticles(ps, ps.realCount(), time, extra, path);
         return;
     }
     ParticleSet<Dim> withGhosts;
     withGhosts.copyRealFrom(ps);
     addGhosts(withGhosts);
-    writeParticles(withGhosts, withGhosts.size(), time, extra);
+    writeParticles(withGhosts, withGhosts.size(), time, extra, path);
 }
 
 template <int Dim>
 void VtpWriter::writeParticles(const ParticleSet<Dim>& ps, std::size_t count, double time,
-                               const std::vector<PointArray>& extra)
+                               const std::vector<PointArray>& extra, const fs::path& path)
 {
     const vtkIdType n = static_cast<vtkIdType>(count);
     const vtkIdType real = static_cast<vtkIdType>(ps.realCount());
@@ -250,9 +304,15 @@ void VtpWriter::writeParticles(const ParticleSet<Dim>& ps, std::size_t count, do
     poly->GetFieldData()->AddArray(timeValue);
     poly->GetFieldData()->AddArray(typeNames);
 
-    std::ostringstream name;
-    name << caseName_ << "_" << std::setw(6) << std::setfill('0') << nextNumber_ << ".vtp";
-    const fs::path path = caseDir_ / "VTK" / name.str();
+    arrays_.clear();
+    for (int k = 0; k < pd->GetNumberOfArrays(); ++k)
+    {
+        vtkDataArray* a = pd->GetArray(k);
+        arrays_.push_back({a->GetDataType() == VTK_INT         ? "Int32"
+                           : a->GetDataType() == VTK_LONG_LONG ? "Int64"
+                                                               : "Float64",
+                           a->GetName(), a->GetNumberOfComponents()});
+    }
     const fs::path tmp = temporaryFor(path);
 
     vtkNew<vtkXMLPolyDataWriter> writer;
@@ -278,10 +338,6 @@ void VtpWriter::writeParticles(const ParticleSet<Dim>& ps, std::size_t count, do
                          "before are complete and listed in " + caseName_ + ".pvd");
     }
     renameInto(tmp, path);
-
-    written_.emplace_back(time, "VTK/" + name.str());
-    ++nextNumber_;
-    writePvd();
 }
 
 void VtpWriter::resume(std::vector<std::pair<double, std::string>> written)
@@ -309,6 +365,8 @@ void VtpWriter::writePvd() const
 
 template void VtpWriter::write<2>(const ParticleSet<2>&, double, const std::vector<PointArray>&);
 template void VtpWriter::write<3>(const ParticleSet<3>&, double, const std::vector<PointArray>&);
+template void VtpWriter::writePiece<2>(const ParticleSet<2>&, double, std::size_t, int);
+template void VtpWriter::writePiece<3>(const ParticleSet<3>&, double, std::size_t, int);
 template void VtpWriter::addGhostsWith<2>(std::function<void(ParticleSet<2>&)>);
 template void VtpWriter::addGhostsWith<3>(std::function<void(ParticleSet<3>&)>);
 

@@ -14,6 +14,10 @@
 //
 // The file names: <case>/<name>.pvd and <case>/VTK/<name>_NNNNNN.vtp, 'name' being the
 // controlDict's outputName or the case folder's name (RunControl::outputNameOr).
+// A decomposed run (parallel/GatheredOutput.hpp) writes instead, by default, one piece per
+// process, VTK/<name>_NNNNNN_<rank>.vtp (writePiece, every process), and the parallel file that
+// names them, VTK/<name>_NNNNNN.pvtp (writePieces, one process, once every piece is complete),
+// which the .pvd lists: ParaView opens it as one data set.
 //
 // The data are VTK's appended raw binary by default; VtpFormat::ascii writes readable numbers
 // (controlDict 'writeFormat ascii;'), with 'precision' significant digits ('writePrecision';
@@ -75,6 +79,16 @@ public:
     // Files written so far: (time, path relative to the case folder).
     const std::vector<std::pair<double, std::string>>& written() const { return written_; }
 
+    // One process's part of a decomposed write: its particles as piece 'piece' of the write
+    // numbered 'number' (every process, the same number: the next one of the writing
+    // process's series); not listed in the .pvd.
+    template <int Dim>
+    void writePiece(const ParticleSet<Dim>& ps, double time, std::size_t number, int piece);
+    // Then, on the process that writes the .pvd (it wrote a piece of this write too): the .pvtp
+    // of 'pieces' pieces numbered nextNumber(), listed in the .pvd.
+    void writePieces(double time, int pieces);
+    std::size_t nextNumber() const { return nextNumber_; }
+
     // Continue a series after a restart: these files were written before (the .pvd is rewritten
     // to list exactly them; the next .vtp gets the number after the highest of theirs).
     void resume(std::vector<std::pair<double, std::string>> written);
@@ -88,10 +102,25 @@ public:
 
 private:
     void writePvd() const;
+    // <name>_NNNNNN.vtp, or piece k: <name>_NNNNNN_k.vtp, or the parallel file: .pvtp.
+    std::string fileName(std::size_t number, const std::string& tail) const;
+    // 'ps' (with its ghosts when asked: addGhostsWith) to 'path'.
+    template <int Dim>
+    void writeState(const ParticleSet<Dim>& ps, double time, const std::vector<PointArray>& extra,
+                    const std::filesystem::path& path);
     // The first 'count' particles of 'ps'; the extra arrays cover its real particles.
     template <int Dim>
     void writeParticles(const ParticleSet<Dim>& ps, std::size_t count, double time,
-                        const std::vector<PointArray>& extra);
+                        const std::vector<PointArray>& extra, const std::filesystem::path& path);
+
+    // The point arrays of the last file written (VTK type name, name, components): a .pvtp
+    // declares its pieces' arrays.
+    struct ArrayLayout
+    {
+        std::string type, name;
+        int components;
+    };
+    std::vector<ArrayLayout> arrays_;
 
     std::filesystem::path caseDir_;
     std::string caseName_;

@@ -1,11 +1,14 @@
 // parallel::GatheredOutput<Scene>: what a run tail (setups/FluidRunSettings' runFluidScene)
 // needs to run a decomposed scene as it runs a serial one. Rank 0 holds the whole particle set
 // gathered in the serial run's array order (ParticleDistribution::gather), refreshed after
-// every step and before every write; the writer and the function objects (monitors, probes)
-// see that set, so the .vtp/.pvd and the monitors' CSVs are the serial run's, byte for byte.
+// every step and before every write; the function objects (monitors, probes) see that set, so
+// the monitors' CSVs are the serial run's, byte for byte. The particles are written as one
+// piece per process (each its own particles, in the order it holds them) with rank 0's .pvtp
+// naming them, or, with 'parallelOutput gathered;', as the whole set by rank 0: then the .vtp
+// and .pvd are the serial run's, byte for byte.
 // The time loop's hooks (ProcessHooks, scene/Checkpointer.hpp): dt from the fastest particle of
-// all processes, a blow-up seen by any process stops all of them (rank 0 reports it), the
-// particles are written by rank 0 only, checkpoints hold the gathered set (written by rank 0)
+// all processes, a blow-up seen by any process stops all of them (rank 0 reports it),
+// checkpoints hold the gathered set (written by rank 0)
 // and a restart hands each process its own part of the checkpoint's set, a stop signal caught
 // by any process stops all, and rank 0's reading of stopAt is every process's. In a serial run
 // (no distribution) everything here is the identity: particles() is the scene's own set and no
@@ -92,8 +95,10 @@ public:
         return made;
     }
 
+    // 'gathered' (controlDict parallelOutput gathered): rank 0 writes the whole set as one
+    // .vtp; otherwise each process writes its piece and rank 0 the .pvtp.
     template <class Loop>
-    void attach(Loop& loop, io::VtpWriter& writer)
+    void attach(Loop& loop, io::VtpWriter& writer, bool gathered)
     {
         if (!distribution_) return;
         const Communicator& comm = distribution_->communicator();
@@ -118,9 +123,37 @@ public:
             if (first != 0) diagnosis = "on process " + std::to_string(first) + ": " + diagnosis;
             return std::optional<std::string>(diagnosis);
         };
-        loop.processes.write = [this, &writer](Real time) {
-            gather();
-            if (writes()) writer.write(whole_, time);
+        loop.processes.write = [this, &writer, &comm, gathered](Real time) {
+            gather();  // the function objects that sample at writes read it
+            if (gathered)
+            {
+                if (writes()) writer.write(whole_, time);
+                return;
+            }
+            // The write's number is rank 0's (the others' writers list nothing); the .pvtp
+            // names the pieces once every process has written its own.
+            std::vector<double> number{static_cast<double>(writer.nextNumber())};
+            comm.broadcast(number);
+            std::string failed;
+            try
+            {
+                writer.writePiece(scene_.particles(), time,
+                                  static_cast<std::size_t>(number[0]), comm.rank());
+            }
+            catch (const FatalError& e)
+            {
+                failed = e.what();
+            }
+            if (comm.any(!failed.empty()))
+            {
+                if (!comm.master()) throw ReportedByMaster();
+                throw FatalError(!failed.empty() ? failed
+                                                 : "a process could not write its piece of the "
+                                                   "output at time " + std::to_string(time) +
+                                                   " (disk full?); the files written before are "
+                                                   "complete and listed in the .pvd");
+            }
+            if (writes()) writer.writePieces(time, comm.size());
         };
         loop.processes.writes = writes();
         loop.processes.whole = [this]() -> const ParticleSet<Dim>& {

@@ -142,7 +142,7 @@ void runFluidScene(Scene& scene, const FluidRunSettings& settings, io::CaseFiles
     guard.setDomain(scene.domain());
     TimeLoop<Scene, typename Model::Integrator> loop(scene, settings.control, limits, guard,
                                                      writer, files.dir(), std::cout);
-    output.attach(loop, writer);
+    output.attach(loop, writer, settings.control.gatheredOutput);
     if constexpr (detail::IsIntegratorChoice<typename Model::Integrator>::value)
     {
         loop.integrator().select(settings.timeIntegration);
