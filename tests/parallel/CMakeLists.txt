@@ -89,7 +89,12 @@ if(SPH_WITH_MPI)
                      ${SPH_TEST_WORK}/parallel/paraviewPieces ${MPIEXEC_EXECUTABLE})
     set_tests_properties(parallel_paraviewPieces PROPERTIES LABELS "parallel;paraview"
                          TIMEOUT 300)
-    set_tests_properties(parallel_pieces parallel_damBreakIdentical parallel_badInput
+    # A blow-up: the dumps of the gathered sets, the serial run's byte for byte, reported once.
+    add_test(NAME parallel_blowUp
+             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/parallelBlowUp.sh ${CMAKE_BINARY_DIR}/bin
+                     ${PROJECT_SOURCE_DIR}/tutorials/damBreak ${SPH_TEST_WORK}/parallel/blowUp
+                     ${MPIEXEC_EXECUTABLE})
+    set_tests_properties(parallel_blowUp parallel_pieces parallel_damBreakIdentical parallel_badInput
                          parallel_restartAnyCount parallel_couetteIdentical
                          parallel_couettePlateIdentical parallel_poiseuilleIdentical
                          parallel_periodicHillTutorialIdentical parallel_periodicHillRestart

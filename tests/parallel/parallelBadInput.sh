@@ -7,9 +7,7 @@
 # Usage: parallelBadInput.sh BIN_DIR TUTORIALS_DIR WORK_DIR MPIEXEC
 set -u
 bin=$1 tutorials=$2 work=$3 mpiexec=$4
-source "$(dirname "$0")/../../validation/bin/caseFunctions"
-export OMP_NUM_THREADS=1 OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
-rm -rf "$work" && mkdir -p "$work" && cd "$work" || exit 1
+source "$(dirname "$0")/common.sh" "$work"
 status=0
 expectOnce() {  # expectOnce LABEL LOG RC PATTERN
     local count

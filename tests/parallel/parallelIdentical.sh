@@ -17,9 +17,7 @@ set -u
 bin=$1 tutorial=$2 work=$3 end=$4 mpiexec=$5 app=${6:-damBreakSPH}
 read -r -a decompositions <<< "${7:-bisection simple2x1 bisection}"
 entries=("${@:8}")
-source "$(dirname "$0")/../../validation/bin/caseFunctions"
-export OMP_NUM_THREADS=1 OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
-rm -rf "$work" && mkdir -p "$work" && cd "$work" || exit 1
+source "$(dirname "$0")/common.sh" "$work"
 prepare() {  # prepare CASE
     cp -r "$tutorial" "$1" && rm -rf "$1"/VTK "$1"/postProcessing "$1"/*.pvd "$1"/checkpoints
     sph_set "$1/system/controlDict" endTime "$end"

@@ -11,9 +11,7 @@
 # Usage: parallelPieces.sh BIN_DIR TUTORIAL_DIR WORK_DIR END MPIEXEC [PYTHON PYTHON_DIR]
 set -u
 bin=$1 tutorial=$2 work=$3 end=$4 mpiexec=$5 python=${6:-} pythonDir=${7:-}
-source "$(dirname "$0")/../../validation/bin/caseFunctions"
-export OMP_NUM_THREADS=1 OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
-rm -rf "$work" && mkdir -p "$work" && cd "$work" || exit 1
+source "$(dirname "$0")/common.sh" "$work"
 status=0
 fail() { echo "FAIL: $*"; status=1; }
 prepare() {  # prepare CASE PROCESSES

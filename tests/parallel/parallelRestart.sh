@@ -13,9 +13,7 @@
 # Usage: parallelRestart.sh BIN_DIR TUTORIAL_DIR WORK_DIR END MPIEXEC [APP]
 set -u
 bin=$1 tutorial=$2 work=$3 end=$4 mpiexec=$5 app=${6:-damBreakSPH}
-source "$(dirname "$0")/../../validation/bin/caseFunctions"
-export OMP_NUM_THREADS=1 OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
-rm -rf "$work" && mkdir -p "$work" && cd "$work" || exit 1
+source "$(dirname "$0")/common.sh" "$work"
 half=$(awk -v e="$end" 'BEGIN { print e / 2 }')
 # Each run's case is RUN/case: the output's file names (case_000003.vtp) are the same in all.
 prepare() {  # prepare RUN PROCESSES

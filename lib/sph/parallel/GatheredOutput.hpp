@@ -7,7 +7,8 @@
 // naming them, or, with 'parallelOutput gathered;', as the whole set by rank 0: then the .vtp
 // and .pvd are the serial run's, byte for byte.
 // The time loop's hooks (ProcessHooks, scene/Checkpointer.hpp): dt from the fastest particle of
-// all processes, a blow-up seen by any process stops all of them (rank 0 reports it),
+// all processes, a blow-up seen by any process stops all of them (rank 0 reports it and writes
+// the blow-up dumps of the gathered sets),
 // checkpoints hold the gathered set (written by rank 0)
 // and a restart hands each process its own part of the checkpoint's set, a stop signal caught
 // by any process stops all, and rank 0's reading of stopAt is every process's. In a serial run
@@ -116,7 +117,8 @@ public:
             if (comm.rank() == first)
                 for (char c : *failure) text.push_back(static_cast<double>(c));
             const auto all = comm.gatherToMaster(text);
-            if (!comm.master()) throw ReportedByMaster();
+            // The others stop after the blow-up dumps (TimeLoop::fail), quietly.
+            if (!comm.master()) return std::optional<std::string>("(reported by process 0)");
             std::string diagnosis;
             for (double c : all[static_cast<std::size_t>(first)])
                 diagnosis += static_cast<char>(c);
@@ -174,6 +176,9 @@ public:
             return summed(comm, here);
         };
         loop.processes.keepOwn = [this] { scene_.keepOwnParticles(); };
+        loop.processes.wholeOf = [this](const ParticleSet<Dim>& own) {
+            return distribution_->gather(own);
+        };
         loop.processes.maxLong = [&comm](long x) { return maxOf(comm, x); };
         loop.processes.fromMaster = [&comm](long x) {
             return std::stol(comm.broadcast(std::to_string(x)));

@@ -264,6 +264,9 @@ public:
     // other ranks: an empty set.
     ParticleSet<Dim> gather(const ParticleSet<Dim>& ps) const
     {
+        if (ps.realCount() != keys_.size())
+            throw FatalError("parallel gather: " + std::to_string(ps.realCount()) +
+                             " particles, " + std::to_string(keys_.size()) + " keys");
         std::vector<double> mine;
         for (std::size_t i = 0; i < ps.realCount(); ++i) pack(ps, i, keys_[i], mine);
         const auto all = comm_.gatherToMaster(mine);

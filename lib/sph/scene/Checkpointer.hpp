@@ -14,7 +14,7 @@
 //     and an error saying how to continue.
 //   - Blow-up: the state before each step is kept; on a blow-up it and the failed state go to
 //     VTK/blowUp.pvd, the good one also to checkpoints/blowUp_lastGood.h5, to look at and to
-//     continue from.
+//     continue from (decomposed: both gathered, written by rank 0).
 //   - Domain decomposition (ProcessHooks, set by parallel/GatheredOutput.hpp): the checkpoint
 //     holds the whole set gathered in the serial run's array order and is written by rank 0,
 //     so it is the serial run's checkpoint and continues on any process count; on a restart
@@ -69,6 +69,9 @@ struct ProcessHooks
     // The whole set in the serial run's array order, on the writing process (a collective call;
     // the other processes get an empty set).
     std::function<const ParticleSet<Dim>&()> whole;
+    // The whole set of another own set (the blow-up's last good state), on the writing process
+    // (a collective call).
+    std::function<ParticleSet<Dim>(const ParticleSet<Dim>&)> wholeOf;
     // The same of per-particle state (the integrator's: the leapfrog's rates), each entry the
     // same number of values per own particle; the entries of all processes (a collective call).
     std::function<io::StateMap(const io::StateMap&)> wholeState;
@@ -404,8 +407,19 @@ public:
     // after the step, not before it), the scene's state go to VTK/blowUp.pvd, the last good
     // state also to checkpoints/blowUp_lastGood.h5. Returns what to tell the user about them
     // (where to look, how to continue), or why they could not be written.
+    // Decomposed: a collective call; both states gathered, written by rank 0 (the others
+    // return nothing).
     std::string dumpBlowUp(const RunPosition& at, bool failedStepTaken) const
     {
+        ParticleSet<Dim> goodWhole, failedWhole;
+        if (processes_.wholeOf)
+        {
+            goodWhole = processes_.wholeOf(lastGood_.particles);
+            if (failedStepTaken) failedWhole = processes_.wholeOf(scene_.particles());
+            if (!processes_.writes) return {};
+        }
+        const ParticleSet<Dim>& good = processes_.wholeOf ? goodWhole : lastGood_.particles;
+        const ParticleSet<Dim>& failed = processes_.wholeOf ? failedWhole : scene_.particles();
         std::string look;
         const std::string app = control_.application;
         const Real goodTime = lastGood_.at.time;
@@ -413,8 +427,8 @@ public:
         {
             io::VtpWriter dump(caseDir_, "blowUp", writer_.format());
             dump.setSmoothingLength(writer_.smoothingLength());
-            dump.write(lastGood_.particles, goodTime);
-            if (failedStepTaken) dump.write(scene_.particles(), at.time);
+            dump.write(good, goodTime);
+            if (failedStepTaken) dump.write(failed, at.time);
             look += "\n    To look: open " + (caseDir_ / "blowUp.pvd").string() + " in ParaView: " +
                     (failedStepTaken ? "time " + RunLog::exact(goodTime) +
                                            " is the last good state, time " +
@@ -438,7 +452,7 @@ public:
             d.writeIndex = lastGood_.at.writeIndex;
             d.writeInterval = control_.writeInterval;
             d.checkpointIndex = lastGood_.checkpointIndex;
-            saveParticles(lastGood_.particles, d);
+            saveParticles(good, d);
             d.state = lastGood_.state;
             const auto& w = writer_.written();
             for (std::size_t k = 0; k < lastGood_.written && k < w.size(); ++k)

@@ -82,7 +82,7 @@ public:
 
     // Domain decomposition (parallel/GatheredOutput.hpp sets these; Checkpointer.hpp says
     // what each does); unset in a serial run. A decomposed run takes its dt from all processes,
-    // stops all of them on a blow-up seen by any (no blow-up dumps yet), writes from rank 0 the
+    // stops all of them on a blow-up seen by any (the dumps gathered), writes from rank 0 the
     // output and the checkpoints of the whole set, stops all after the same step when any
     // process catches SIGINT/SIGTERM, and follows rank 0's reading of stopAt.
     ProcessHooks<Dim> processes;
@@ -360,8 +360,10 @@ private:
     // 'stepTaken': the failed state is after the step (guard), not before it (dt collapse).
     [[noreturn]] void fail(const std::string& diagnosis, bool stepTaken = true)
     {
-        const std::string look =
-            processes.decomposed ? "" : checkpointer_.dumpBlowUp(at_, stepTaken);
+        // Decomposed: every process is here (the failure and dt are reduced over processes);
+        // the dumps are of the gathered sets, written by rank 0, which alone reports.
+        const std::string look = checkpointer_.dumpBlowUp(at_, stepTaken);
+        if (!processes.writes && processes.quietStop) processes.quietStop();
         char head[200];
         std::snprintf(head, sizeof head,
                       "simulation blew up at step %ld, time %.9g (deltaT %.6g):\n    ",
