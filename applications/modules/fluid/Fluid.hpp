@@ -83,8 +83,7 @@ public:
                     "the period " + str(a.length()) + " is shorter than two kernel supports "
                     "(4 h = " + str(4.0 * h_) + "): make it longer or dx smaller");
         if (args.parallel())
-            decomposition_ = setups::readDecomposition(files, settings_,
-                                                         settings_.timeIntegration, Dim);
+            decomposition_ = setups::readDecomposition(files, Dim);
     }
 
     void setUp()

@@ -14,7 +14,7 @@
 //     and an error saying how to continue.
 //   - Blow-up: the state before each step is kept; on a blow-up it and the failed state go to
 //     VTK/blowUp.pvd, the good one also to checkpoints/blowUp_lastGood.h5, to look at and to
-//     continue from.
+//     continue from (decomposed: both gathered, written by rank 0).
 //   - Domain decomposition (ProcessHooks, set by parallel/GatheredOutput.hpp): the checkpoint
 //     holds the whole set gathered in the serial run's array order and is written by rank 0,
 //     so it is the serial run's checkpoint and continues on any process count; on a restart
@@ -69,6 +69,12 @@ struct ProcessHooks
     // The whole set in the serial run's array order, on the writing process (a collective call;
     // the other processes get an empty set).
     std::function<const ParticleSet<Dim>&()> whole;
+    // The whole set of another own set (the blow-up's last good state), on the writing process
+    // (a collective call).
+    std::function<ParticleSet<Dim>(const ParticleSet<Dim>&)> wholeOf;
+    // The same of per-particle state (the integrator's: the leapfrog's rates), each entry the
+    // same number of values per own particle; the entries of all processes (a collective call).
+    std::function<io::StateMap(const io::StateMap&)> wholeState;
     // Per-type particle counts summed over all processes.
     std::function<std::map<std::int64_t, std::size_t>(const std::map<std::int64_t, std::size_t>&)>
         countsOverProcesses;
@@ -156,14 +162,15 @@ public:
     void restore(RunPosition& at)
     {
         const io::CheckpointData& d = *resume_;
-        if (processes_.keepOwn)  // decomposed: checked against the whole set, then distributed
+        // Decomposed: checked against the whole set, restored on it (the integrator's rates
+        // too), then distributed (below).
+        if (processes_.keepOwn)
         {
             const auto here = particlesPerType(scene_.particles());
             const auto counts = processes_.countsOverProcesses(here);
             const bool wallDistances =
                 processes_.maxLong(scene_.particles().wallDistance.empty() ? 0 : 1) != 0;
             scene_.particles() = restoreParticles<Dim>(d, counts, wallDistances);
-            processes_.keepOwn();
         }
         else scene_.particles() = restoreParticles<Dim>(d, scene_.particles());
         at.time = d.time;
@@ -195,6 +202,7 @@ public:
             throw FatalError(d.source, 0, "", "the checkpoint holds controller state ('" +
                                                   sceneState.begin()->first +
                                                   "', ...) that this application does not use");
+        if (processes_.keepOwn) processes_.keepOwn();
         lastCheckpointStep_ = at.step;
         log_ << "Restarting from " << d.source << ": time " << RunLog::exact(at.time)
              << ", step " << at.step << ", " << d.particleCount << " particles\n";
@@ -298,7 +306,11 @@ public:
         saveParticles(processes_.whole ? processes_.whole() : scene_.particles(), d);
         if (saveState_) d.state = saveState_();
         if constexpr (hasIntegratorState)
-            for (auto& entry : integrator_.saveState(scene_)) d.state.insert(std::move(entry));
+        {
+            io::StateMap own = integrator_.saveState(scene_);
+            if (processes_.wholeState) own = processes_.wholeState(own);
+            for (auto& entry : own) d.state.insert(std::move(entry));
+        }
         for (const auto& [t, f] : writer_.written())
         {
             d.writtenTimes.push_back(t);
@@ -396,20 +408,31 @@ public:
     // after the step, not before it), the scene's state go to VTK/blowUp.pvd, the last good
     // state also to checkpoints/blowUp_lastGood.h5. Returns what to tell the user about them
     // (where to look, how to continue), or why they could not be written.
+    // Decomposed: a collective call; both states gathered, written by rank 0 (the others
+    // return nothing).
     std::string dumpBlowUp(const RunPosition& at, bool failedStepTaken) const
     {
+        // The step moved the particles it started from, in the same order (a blow-up stops the
+        // run before any re-sort or migration): the copy takes their constants back.
+        const ParticleSet<Dim> goodOwn = lastGood_.particles.withConstantsOf(scene_.particles());
+        ParticleSet<Dim> goodWhole, failedWhole;
+        if (processes_.wholeOf)
+        {
+            goodWhole = processes_.wholeOf(goodOwn);
+            if (failedStepTaken) failedWhole = processes_.wholeOf(scene_.particles());
+            if (!processes_.writes) return {};
+        }
+        const ParticleSet<Dim>& good = processes_.wholeOf ? goodWhole : goodOwn;
+        const ParticleSet<Dim>& failed = processes_.wholeOf ? failedWhole : scene_.particles();
         std::string look;
         const std::string app = control_.application;
         const Real goodTime = lastGood_.at.time;
-        // The step moved the particles it started from, in the same order (a blow-up stops the
-        // run before any re-sort).
-        const ParticleSet<Dim> good = lastGood_.particles.withConstantsOf(scene_.particles());
         try
         {
             io::VtpWriter dump(caseDir_, "blowUp", writer_.format());
             dump.setSmoothingLength(writer_.smoothingLength());
             dump.write(good, goodTime);
-            if (failedStepTaken) dump.write(scene_.particles(), at.time);
+            if (failedStepTaken) dump.write(failed, at.time);
             look += "\n    To look: open " + (caseDir_ / "blowUp.pvd").string() + " in ParaView: " +
                     (failedStepTaken ? "time " + RunLog::exact(goodTime) +
                                            " is the last good state, time " +
