@@ -263,6 +263,18 @@ ARGS=-restart check fluidCheckpointToSolid ringCollision "$K" "written by couett
 ARGS=-restart check solidCheckpointToFluid damBreak "$K" "written by ringCollisionSPH, not by damBreakSPH" "cp -r $ck/ringCollision/checkpoints ."
 ARGS="-restartFrom rings.h5" check solidCheckpointToOtherSolid oscillatingPlate "rings.h5" "written by ringCollisionSPH, not by oscillatingPlateSPH" "cp \$(ls $ck/ringCollision/checkpoints/checkpoint_*.h5 | tail -1) rings.h5"
 
+# The solid's formulation (issue 16): the total-Lagrangian solid is the plate's only; it has no
+# contact between bodies, so ringCollisionSPH does not offer it; what it does not honour is refused.
+TL=$tutorials/../validation/oscillatingPlate/totalLagrangian/system/sphSchemes
+check ringTotalLagrangian ringCollision $S "compiled without solidFormulation" "echo 'solidFormulation totalLagrangian;' >> $S"
+check plateFormulationUnknown oscillatingPlate $S "solidFormulation" "echo 'solidFormulation eulerian;' >> $S"
+check plateLeapfrogUpdatedLagrangian oscillatingPlate $S "leapfrog steps the total-Lagrangian solid" "sed -i 's/^timeIntegration .*/timeIntegration leapfrog;/' $S"
+check plateTotalLagrangianPredictorCorrector oscillatingPlate $S "use 'timeIntegration leapfrog;'" "cp $TL $S && sed -i 's/^timeIntegration .*/timeIntegration predictorCorrector;/' $S"
+check plateTotalLagrangianArtificialStress oscillatingPlate $S "artificialStress.*no tensile instability" "cp $TL $S && echo 'artificialStress { xi 0.3; n 4; }' >> $S"
+check plateTotalLagrangianXsph oscillatingPlate $S "xsph is a term of the updated-Lagrangian solid" "cp $TL $S && echo 'xsph 0.5;' >> $S"
+check plateTotalLagrangianFunctions oscillatingPlate $D "functions is not available with solidFormulation totalLagrangian" "cp $TL $S && echo 'functions { }' >> $D"
+check plateTotalLagrangianCheckpoints oscillatingPlate $D "checkpointInterval is not available" "cp $TL $S && echo 'checkpointInterval 0.01;' >> $D"
+
 # Command-line errors.
 out=$("$bin/couetteSPH" -case "$work/doesNotExist" 2>&1); code=$?
 if [ $code -eq 1 ] && echo "$out" | grep -q "does not exist"; then echo "ok   missingCase"; echo "$out" > "$work/missingCase.txt"; addRow missingCase couetteSPH true "-case doesNotExist" "$work/missingCase.txt"; pass=$((pass + 1)); else echo "FAIL missingCase ($code)"; fail=$((fail + 1)); fi

@@ -18,10 +18,18 @@
 //                   (largest |tip displacement|), energyLoss (1 - E(end) / E0); a run that
 //                   reached 1.1 T_theory without a measured period fails (exit 1), one that
 //                   ended earlier (short endTime, 'stopAt writeNow') notes it.
+// system/sphSchemes chooses the solid's formulation:
+//   solidFormulation updatedLagrangian;  // (the default) the seed's solid, SolidScene<Model>
+//   solidFormulation totalLagrangian;    // TotalLagrangianPlate: reference-configuration
+//                                        // kernel-corrected SPH, St Venant-Kirchhoff, no
+//                                        // artificial stress; 'timeIntegration leapfrog;'
+// With totalLagrangian the summary adds viscousWork (the artificial viscosity's work over the
+// run, over E0, <= 0) and energyRise (the largest rise of the total energy above E0, over E0).
 #pragma once
 
 #include "modules/oscillatingPlate/OscillatingPlateParameters.hpp"
 #include "modules/oscillatingPlate/PlateTipMonitor.hpp"
+#include "modules/oscillatingPlate/TotalLagrangianPlate.hpp"
 #include "sph/io/ArgList.hpp"
 #include "sph/io/CaseFiles.hpp"
 #include "sph/io/VtpWriter.hpp"
@@ -51,6 +59,20 @@ public:
         h_ = settings_.hOverDx * dxCase;
         plate_ = OscillatingPlateParameters::read(files.dict("constant/plateProperties"), h_);
         dx_ = plate_.dx;
+        const auto& schemes = files.dict("system/sphSchemes");
+        totalLagrangian_ = schemes.found("solidFormulation") &&
+                           schemes.getWord("solidFormulation", {"updatedLagrangian",
+                                                                "totalLagrangian"}) ==
+                               "totalLagrangian";
+        if (totalLagrangian_) TotalLagrangianPlate::checkCase(files, settings_.control);
+        else if (schemes.get<std::string>("timeIntegration") == "leapfrog")
+            schemes.fatal("timeIntegration", "leapfrog steps the total-Lagrangian solid "
+                                             "(solidFormulation totalLagrangian); the "
+                                             "updated-Lagrangian solid integrates its stress with "
+                                             "predictorCorrector");
+        if (totalLagrangian_ && settings_.start)
+            throw FatalError("solidFormulation totalLagrangian cannot continue from a "
+                             "checkpoint: start from t = 0");
     }
 
     void setUp()
@@ -59,19 +81,32 @@ public:
         const typename Model::Kernel kernel(h_);
         std::vector<int> body;
         auto particles = plate_.particles(mat.rho0, mat.c0(), body);
-        scene_.emplace(std::move(particles), std::move(body), plate_.domain(), kernel, mat.eos(),
-                       Model::Terms::fromCase(settings_.termContext(dx_, kernel)),
-                       typename Model::Boundary());
-        limits_ = settings_.limits(h_, scene_->terms());
+        auto terms = Model::Terms::fromCase(settings_.termContext(dx_, kernel));
+        limits_ = settings_.limits(h_, terms);
+        if (totalLagrangian_)
+        {
+            const auto& av = terms.template get<terms::ArtificialViscosity>();
+            tl_.emplace(std::move(particles), kernel, mat, av.zeta1(), av.zeta2());
+            std::printf("Solid   : total-Lagrangian (reference neighbours and kernel-corrected "
+                        "gradient, St Venant-Kirchhoff), %zu pairs; artificial viscosity zeta1 "
+                        "%g zeta2 %g; kick-drift-kick\n",
+                        tl_->solid().pairCount(), av.zeta1(), av.zeta2());
+        }
+        else
+        {
+            scene_.emplace(std::move(particles), std::move(body), plate_.domain(), kernel,
+                           mat.eos(), std::move(terms), typename Model::Boundary());
+            setups::logModel<Model>(scene_->terms(), "predictorCorrector");
+        }
+        const std::size_t count = tl_ ? tl_->solid().size() : scene_->particles().realCount();
         const Real omega = plate_.omega(mat.E, mat.nu, mat.rho0);
         periodTheory_ = 2.0 * M_PI / omega;
         const Real tipSpeed = plate_.Vf * mat.c0();
 
-        setups::logModel<Model>(scene_->terms());
         std::printf("Plate   : L %g m x H %g m, clamp %g m, dx %g m (H / dx = %d), h = %g dx; "
                     "%zu particles\n",
                     plate_.length, plate_.thickness, plate_.clampLength, dx_, plate_.ny,
-                    settings_.hOverDx, scene_->particles().realCount());
+                    settings_.hOverDx, count);
         std::printf("Material: rho0 %g, E %g, nu %g: K %g, mu %g, c0 %g m/s, longitudinal %g m/s\n",
                     mat.rho0, mat.E, mat.nu, mat.bulkModulus(), mat.shearModulus(), mat.c0(),
                     mat.longitudinalSpeed());
@@ -88,6 +123,15 @@ public:
 
     void run()
     {
+        if (tl_)
+        {
+            const int columns = plate_.nx + plate_.nClamp;
+            tl_->run(files_, settings_.control, limits_, settings_.densityBand,
+                     [&](int id) { return id % columns == columns - 1; },
+                     [&](Real t, long step, Real E, const Vec<3>& s) { record(t, step, E, s); },
+                     [&] { return periodMeasured(); });
+            return;
+        }
         // The tip, measured once a step for the period and for the plateTip files.
         long tipStep = -1;
         Vec<3> tipNow = Vec<3>::Zero();
@@ -106,28 +150,11 @@ public:
             table.addDefault("plateTip", "plateTip");
         };
         auto monitor = [&](Real t, long step, const functionObjects::SolidEnergy& e) {
-            if (step == 0) E0_ = e.total();
-            Eend_ = e.total();
-            const Vec<3> s = tipAt(step);
-            amplitude_ = std::max(amplitude_, std::abs(s[0]));
-            if (step > 0)
-            {
-                const auto crossing = [&]() {
-                    return lastT_ + (t - lastT_) * lastY_ / (lastY_ - s[0]);
-                };
-                if (tHalf_ < 0 && lastY_ > 0 && s[0] <= 0) tHalf_ = crossing();
-                else if (tHalf_ > 0 && tFull_ < 0 && lastY_ < 0 && s[0] >= 0) tFull_ = crossing();
-            }
-            lastT_ = t;
-            lastY_ = s[0];
+            record(t, step, e.total(), tipAt(step));
         };
         setups::runSolidScene<Model>(
             *scene_, settings_, files_, limits_, "body", monitor,
-            [&]() -> std::string {
-                if (tFull_ > 0 && lastT_ >= tFull_ + 0.1 * periodTheory_)
-                    return "one full period measured (tip back through y = 0 upwards)";
-                return {};
-            },
+            [&] { return periodMeasured(); },
             [&] { return io::StateMap{{"plateMonitor", io::packScalars(running())}}; },
             [&](const io::CheckpointState& c) { c.unpackScalars("plateMonitor", running()); },
             addMonitors);
@@ -147,8 +174,16 @@ public:
                       "quantity,value\nperiodTheory,%.9g\nperiodSPH,%.9g\nperiodFromHalf,%.9g\n"
                       "relativeError,%.9g\ntipAmplitude,%.9g\nenergyLoss,%.9g\nHoverDx,%d\n",
                       Ttheory, tFull_, 2 * tHalf_, err, amplitude_, 1.0 - Eend_ / E0_, plate_.ny);
+        std::string summary = text;
+        if (tl_)
+        {
+            const Real work = tl_->viscousWork() / E0_, rise = (Emax_ - E0_) / E0_;
+            std::printf("    viscousWork      %.6g\n    energyRise       %.6g\n", work, rise);
+            std::snprintf(text, sizeof text, "viscousWork,%.9g\nenergyRise,%.9g\n", work, rise);
+            summary += text;
+        }
         io::VtpWriter::writeFileAtomically(files_.dir() / "postProcessing" / "plateSummary.csv",
-                                           text);
+                                           summary);
         // A run that reached 1.1 theoretical periods must have measured the period. A run that
         // ended earlier (a short endTime as in the smoke test, or 'stopAt writeNow' edited into
         // the running case) only notes it: the user stopped it, the physics did not fail.
@@ -162,6 +197,33 @@ public:
     }
 
 private:
+    // One step's figures (and the initial state's at step 0): the energies and the tip's
+    // crossings of y = 0: the first downward one is at T/2, the following upward one at T.
+    void record(Real t, long step, Real energy, const Vec<3>& s)
+    {
+        if (step == 0) E0_ = energy;
+        Eend_ = energy;
+        Emax_ = std::max(Emax_, energy);
+        amplitude_ = std::max(amplitude_, std::abs(s[0]));
+        if (step > 0)
+        {
+            const auto crossing = [&]() {
+                return lastT_ + (t - lastT_) * lastY_ / (lastY_ - s[0]);
+            };
+            if (tHalf_ < 0 && lastY_ > 0 && s[0] <= 0) tHalf_ = crossing();
+            else if (tHalf_ > 0 && tFull_ < 0 && lastY_ < 0 && s[0] >= 0) tFull_ = crossing();
+        }
+        lastT_ = t;
+        lastY_ = s[0];
+    }
+
+    std::string periodMeasured() const
+    {
+        if (tFull_ > 0 && lastT_ >= tFull_ + 0.1 * periodTheory_)
+            return "one full period measured (tip back through y = 0 upwards)";
+        return {};
+    }
+
     // The tip: mean position y, velocity v_y and position x of the last column's particles.
     Vec<3> tip() const
     {
@@ -190,10 +252,13 @@ private:
     Real h_ = 0, dx_ = 0;
     OscillatingPlateParameters plate_;
     Real periodTheory_ = 0;  // thin-plate theory's period 2 pi / omega
+    bool totalLagrangian_ = false;
     std::optional<SolidScene<Model>> scene_;
+    std::optional<TotalLagrangianPlate> tl_;
     TimeStepLimits limits_;
 
     Real lastT_ = 0, lastY_ = 0, tHalf_ = -1, tFull_ = -1, amplitude_ = 0, E0_ = 0, Eend_ = 0;
+    Real Emax_ = 0;  // the largest total energy (reported by the total-Lagrangian run)
 };
 
 } // namespace sph::modules

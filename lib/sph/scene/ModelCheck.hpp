@@ -11,20 +11,33 @@
 
 #include <algorithm>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 namespace sph
 {
 
+namespace detail
+{
+template <class M, class = void>
+struct HasModelKeywords : std::false_type {};
+template <class M>
+struct HasModelKeywords<M, std::void_t<decltype(M::keywords())>> : std::true_type {};
+} // namespace detail
+
 // The entries of system/sphSchemes a program built from Model reads: the scene's own (kernel,
-// wall treatment, time integration, re-sorting, the blow-up guard's density band), its walls'
-// and each listed term's (their keywords()). Nothing else is accepted.
+// wall treatment, time integration, re-sorting, the blow-up guard's density band), its walls',
+// each listed term's (their keywords()) and the Model's own, where it declares keywords() (a
+// choice its application makes, e.g. oscillatingPlateSPH's solidFormulation). Nothing else is
+// accepted.
 template <class Model>
 std::vector<std::string> modelSchemesKeywords()
 {
     std::vector<std::string> keys{"kernel",          "smoothingLengthRatio", "wallModel",
                                   "timeIntegration", "reorderInterval",      "densityBand"};
     for (const auto& k : Model::Boundary::keywords()) keys.push_back(k);
+    if constexpr (detail::HasModelKeywords<Model>::value)
+        for (const auto& k : Model::keywords()) keys.push_back(k);
     for (const auto& k : Model::Terms::keywords())
         if (std::find(keys.begin(), keys.end(), k) == keys.end()) keys.push_back(k);
     return keys;
