@@ -288,7 +288,10 @@ set_tests_properties(validation_periodicHillWalls PROPERTIES
 # the coarse plate (H/dx = 5: period against the committed study figure; error reported).
 add_test(NAME validation_ringCollision COMMAND ${PROJECT_SOURCE_DIR}/validation/ringCollision/Allrun coarse)
 add_test(NAME validation_oscillatingPlate COMMAND ${PROJECT_SOURCE_DIR}/validation/oscillatingPlate/Allrun 5)
-set_tests_properties(validation_ringCollision validation_oscillatingPlate PROPERTIES
+# The plate with the total-Lagrangian solid (issue 16) at H/dx = 10: a physics gate (period
+# against the plane-strain continuum, energy never rising, loss = artificial viscosity's work).
+add_test(NAME validation_oscillatingPlateTL COMMAND ${PROJECT_SOURCE_DIR}/validation/oscillatingPlate/AllrunTotalLagrangian 10)
+set_tests_properties(validation_ringCollision validation_oscillatingPlate validation_oscillatingPlateTL PROPERTIES
                      LABELS validation ENVIRONMENT "SPH_BIN=${CMAKE_BINARY_DIR}/bin;OMP_NUM_THREADS=1" TIMEOUT 600)
 
 # The term contract at compile time (tests/contract/termContract.cpp): the well-formed terms

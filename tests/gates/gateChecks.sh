@@ -87,6 +87,26 @@ expect pass "CI run H/dx 5 against the committed period" "$G" check "$P1" "$P"
 T5=$(awk -F, '$1 == 5 { printf "%.8g", $7 * 1.015 }' "$P")
 wrongFigures "$G" "$P1" "$P" <<< "5|periodSPH|$T5|CI run H/dx 5, period 1.5% off the committed"
 
+echo "== oscillating plate, total-Lagrangian (H/dx 20 within 2% of the continuum, 2.47% of theory; H/dx 10 within 7%; energy; error falls)"
+G=$V/oscillatingPlate/AllrunTotalLagrangian P=$V/oscillatingPlate/results/totalLagrangian/summary.csv
+expect pass "committed study" "$G" check "$P"
+T20=$(awk -F, '$1 == 20 { printf "%.8g", 0.25521 * 1.0205 }' "$P")
+T10=$(awk -F, '$1 == 10 { printf "%.8g", 0.25521 * 1.0705 }' "$P")
+wrongFigures "$G" "$P" <<END
+20|periodSPH|$T20|H/dx 20 2.05% off the continuum
+20|relativeError|0.025|H/dx 20 +2.5% off thin-plate theory
+20|periodSPH|nan|H/dx 20 period nan
+10|periodSPH|$T10|H/dx 10 7.05% off the continuum
+20|energyRise|2e-4|H/dx 20 energy rose 2e-4 E0
+20|energyRise||H/dx 20 energy rise empty
+10|viscousWork|0|H/dx 10 loss without viscous work
+10|energyLoss|-0.01|H/dx 10 energy gained 1%
+END
+P1=$(rows "$P" 1)
+expect pass "CI run H/dx 10" "$G" check "$P1"
+wrongFigures "$G" "$P1" <<< "10|periodSPH|$T10|CI run H/dx 10, 7.05% off the continuum"
+expect fail "total-Lagrangian plate on a header alone" "$G" check "$work/noRuns.csv"
+
 echo "== ring collision (intact, rebound, separated, momentum, energy balance; fracture)"
 G=$V/ringCollision/Allrun R=$V/ringCollision/results/summary.csv
 expect pass "committed study" "$G" check "$R"
