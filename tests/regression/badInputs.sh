@@ -273,6 +273,7 @@ check plateTotalLagrangianPredictorCorrector oscillatingPlate $S "use 'timeInteg
 check plateTotalLagrangianArtificialStress oscillatingPlate $S "artificialStress.*no tensile instability" "cp $TL $S && echo 'artificialStress { xi 0.3; n 4; }' >> $S"
 check plateTotalLagrangianXsph oscillatingPlate $S "xsph is a term of the updated-Lagrangian solid" "cp $TL $S && echo 'xsph 0.5;' >> $S"
 check plateTotalLagrangianFunctions oscillatingPlate $D "functions is not available with solidFormulation totalLagrangian" "cp $TL $S && echo 'functions { }' >> $D"
+check plateTotalLagrangianDeltaT oscillatingPlate $D "takes every step from the stability limits" "cp $TL $S && echo 'deltaT 1e-6;' >> $D"
 check plateTotalLagrangianCheckpoints oscillatingPlate $D "checkpointInterval is not available" "cp $TL $S && echo 'checkpointInterval 0.01;' >> $D"
 
 # Command-line errors.

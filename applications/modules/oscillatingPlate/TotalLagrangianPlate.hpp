@@ -76,6 +76,10 @@ public:
                                           "startTime endTime adjustTimeStep safetyFactor deltaT "
                                           "maxDeltaT writeControl writeInterval logInterval "
                                           "writeFormat writePrecision outputName stopAt endTime)");
+        if (control.adjustTimeStep && c.found("deltaT"))
+            control.refuse("deltaT", "with adjustTimeStep yes the total-Lagrangian plate takes "
+                                     "every step from the stability limits: remove deltaT (or "
+                                     "set adjustTimeStep no)");
         if (control.startTime != 0)
             control.refuse("startTime", "the total-Lagrangian plate starts at t = 0");
         if (control.stopAt != io::RunControl::StopAt::EndTime)
