@@ -55,8 +55,8 @@ void deform(Solid& s, Real noise, Real amplitude = 1, unsigned seed = 11)
     for (std::size_t i = 0; i < s.size(); ++i)
     {
         const Vec<2>& X = s.referencePositions()[i];
-        s.positions()[i] = X + amplitude * Vec<2>(0.05 * X[1] + 0.002 * std::sin(40 * X[0]), 0.03 * X[0]) +
-                           noise * dx * Vec<2>(u(rng), u(rng));
+        const Vec<2> smooth(0.05 * X[1] + 0.002 * std::sin(40 * X[0]), 0.03 * X[0]);
+        s.positions()[i] = X + amplitude * smooth + noise * dx * Vec<2>(u(rng), u(rng));
     }
     s.refresh();
 }
