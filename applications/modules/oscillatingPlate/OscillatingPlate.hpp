@@ -24,7 +24,8 @@
 //                                        // kernel-corrected SPH, St Venant-Kirchhoff, no
 //                                        // artificial stress; 'timeIntegration leapfrog;'
 // With totalLagrangian the summary adds viscousWork (the artificial viscosity's work over the
-// run, over E0, <= 0) and energyRise (the largest rise of the total energy above E0, over E0).
+// run, over E0, <= 0) and energyRise (the largest rise of the total energy above its lowest
+// value so far, over E0: 0 for an energy that never rises).
 #pragma once
 
 #include "modules/oscillatingPlate/OscillatingPlateParameters.hpp"
@@ -177,7 +178,7 @@ public:
         std::string summary = text;
         if (tl_)
         {
-            const Real work = tl_->viscousWork() / E0_, rise = (Emax_ - E0_) / E0_;
+            const Real work = tl_->viscousWork() / E0_, rise = largestRise_ / E0_;
             std::printf("    viscousWork      %.6g\n    energyRise       %.6g\n", work, rise);
             std::snprintf(text, sizeof text, "viscousWork,%.9g\nenergyRise,%.9g\n", work, rise);
             summary += text;
@@ -201,9 +202,10 @@ private:
     // crossings of y = 0: the first downward one is at T/2, the following upward one at T.
     void record(Real t, long step, Real energy, const Vec<3>& s)
     {
-        if (step == 0) E0_ = energy;
+        if (step == 0) E0_ = Emin_ = energy;
         Eend_ = energy;
-        Emax_ = std::max(Emax_, energy);
+        Emin_ = std::min(Emin_, energy);
+        largestRise_ = std::max(largestRise_, energy - Emin_);
         amplitude_ = std::max(amplitude_, std::abs(s[0]));
         if (step > 0)
         {
@@ -258,7 +260,8 @@ private:
     TimeStepLimits limits_;
 
     Real lastT_ = 0, lastY_ = 0, tHalf_ = -1, tFull_ = -1, amplitude_ = 0, E0_ = 0, Eend_ = 0;
-    Real Emax_ = 0;  // the largest total energy (reported by the total-Lagrangian run)
+    // the lowest total energy so far and the largest rise above it (total-Lagrangian summary)
+    Real Emin_ = 0, largestRise_ = 0;
 };
 
 } // namespace sph::modules
