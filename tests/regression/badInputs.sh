@@ -266,7 +266,7 @@ ARGS="-restartFrom rings.h5" check solidCheckpointToOtherSolid oscillatingPlate 
 # The solid's formulation (issue 16): the total-Lagrangian solid is the plate's only; it has no
 # contact between bodies, so ringCollisionSPH does not offer it; what it does not honour is refused.
 TL=$tutorials/../validation/oscillatingPlate/totalLagrangian/system/sphSchemes
-check ringTotalLagrangian ringCollision $S "compiled without solidFormulation" "echo 'solidFormulation totalLagrangian;' >> $S"
+check ringTotalLagrangian ringCollision $S "no contact between bodies" "echo 'solidFormulation totalLagrangian;' >> $S"
 check plateFormulationUnknown oscillatingPlate $S "solidFormulation" "echo 'solidFormulation eulerian;' >> $S"
 check plateLeapfrogUpdatedLagrangian oscillatingPlate $S "leapfrog steps the total-Lagrangian solid" "sed -i 's/^timeIntegration .*/timeIntegration leapfrog;/' $S"
 check plateTotalLagrangianPredictorCorrector oscillatingPlate $S "use 'timeIntegration leapfrog;'" "cp $TL $S && sed -i 's/^timeIntegration .*/timeIntegration predictorCorrector;/' $S"

@@ -53,6 +53,16 @@ public:
         : files_(files), settings_(setups::SolidRunSettings::read<Model>(files, program, &args)),
           rings_(RingsParameters::read(files.dict("constant/ringProperties")))
     {
+        // The total-Lagrangian solid (oscillatingPlateSPH) keeps every particle's reference
+        // neighbours: two bodies would never meet. The rings need the updated-Lagrangian one.
+        const auto& schemes = files.dict("system/sphSchemes");
+        if (schemes.found("solidFormulation") &&
+            schemes.getWord("solidFormulation", {"updatedLagrangian", "totalLagrangian"}) ==
+                "totalLagrangian")
+            schemes.fatal("solidFormulation", "the total-Lagrangian solid has no contact between "
+                                              "bodies (its neighbours are those of the reference "
+                                              "configuration): the rings need "
+                                              "'solidFormulation updatedLagrangian;' (the default)");
         dx_ = rings_.dx;
         h_ = settings_.hOverDx * dx_;
         speed_ = rings_.machNumber * settings_.material.c0();
