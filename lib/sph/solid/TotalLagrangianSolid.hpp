@@ -83,6 +83,8 @@ public:
     void update(const std::vector<V>& vel)
     {
         const std::size_t n = x_.size();
+        // Each particle writes only its own F, P and a: any thread count gives the same bits.
+#pragma omp parallel for schedule(static)
         for (std::size_t i = 0; i < n; ++i)
         {
             T F = T::Zero();
@@ -93,6 +95,7 @@ public:
         }
         const bool viscous = p_.zeta1 > 0 || p_.zeta2 > 0;
         const Real h = kernel_.h(), eta2 = 0.01 * h * h;
+#pragma omp parallel for schedule(static)
         for (std::size_t i = 0; i < n; ++i)
         {
             V f = V::Zero(), fv = V::Zero();
