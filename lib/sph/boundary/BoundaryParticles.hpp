@@ -26,7 +26,7 @@ class BoundaryParticles
 public:
     static constexpr const char* name = "boundaryParticles";
     // The system/sphSchemes entries this wall treatment reads (besides wallModel).
-    static std::vector<std::string> keywords() { return {"interfaceDensity"}; }
+    static std::vector<std::string> keywords() { return {"interfaceDensity", "wallDensityFloor"}; }
 
     BoundaryParticles() = default;
     // 'surfaces': the wall surfaces as planes with the fluid on their 'fluidSide'.

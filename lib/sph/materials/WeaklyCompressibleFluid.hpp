@@ -59,6 +59,25 @@ public:
         }
     }
 
+    // 'wallDensityFloor yes': at the start of every step a boundary particle's density is
+    // raised to rho0 where continuity took it below. The pressure floor above keeps a drained
+    // wall layer from pulling, but its density deficit stays, and when the fluid returns
+    // (run-up, sloshing) the layer must first be compressed back to rho0 before it pushes: the
+    // wall is soft. DualSPHysics bounds its boundary density the same way (its dynamic
+    // boundary, Crespo et al. 2007). Done at the step's start, before the integrator keeps its
+    // start-of-step state, so that state and the particles agree.
+    void beginStep(ParticleSet<Dim>& ps)
+    {
+        if (!densityFloor_) return;
+        const std::size_t n = ps.realCount();
+        const Real rho0 = eos_.rho0();
+        const int wall = static_cast<int>(ParticleType::Wall);
+        const int surface = static_cast<int>(ParticleType::WallInterface);
+#pragma omp parallel for schedule(static)
+        for (std::size_t i = 0; i < n; ++i)
+            if ((ps.type[i] == wall || ps.type[i] == surface) && ps.rho[i] < rho0) ps.rho[i] = rho0;
+    }
+
     FieldView fieldView(const ParticleSet<Dim>& ps) const { return FieldView(ps); }
 
     // A fluid has no pass before the pair loop.
@@ -99,6 +118,9 @@ public:
     // particles pull as well: there the floor above would make walls repulsive wherever the
     // flow's pressure dips below p0, opening a gap along the wall.
     void allowWallSuction(bool allow) { wallSuction_ = allow; }
+    bool wallsMayPull() const { return wallSuction_; }
+    // 'wallDensityFloor yes' (beginStep above); not with walls that may pull.
+    void floorWallDensity(bool floor) { densityFloor_ = floor; }
     // 'interfaceDensity evolving': the interface particles on the wall surface evolve their
     // density by continuity too (as all boundary particles of DualSPHysics' dynamic boundary
     // do), instead of keeping rho0 (seed §4.2). Then the surface itself pushes back on fluid
@@ -111,6 +133,7 @@ private:
     Eos eos_;
     bool wallSuction_ = false;
     bool interfaceEvolves_ = false;
+    bool densityFloor_ = false;
 };
 
 } // namespace sph::materials

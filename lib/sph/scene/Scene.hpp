@@ -51,6 +51,11 @@ struct RecordOf<List<Terms...>>
     template <int Dim>
     using type = terms::ComposeRates<Dim, Terms...>;
 };
+template <class M, class P, class = void>
+struct HasMaterialBeginStep : std::false_type {};
+template <class M, class P>
+struct HasMaterialBeginStep<M, P, std::void_t<decltype(std::declval<M&>().beginStep(std::declval<P&>()))>>
+    : std::true_type {};
 } // namespace detail
 
 template <class Model, class Material>
@@ -225,7 +230,13 @@ public:
     }
     // The integrator announces each step's dt before it moves the particles: the transport
     // velocity's offset is dt/2 a_b (Adami et al. 2013's half-step kick of the transport velocity).
-    void beginStep(Real dt) { stepDt_ = dt; }
+    // A material may adjust the state at the step's start (a fluid's wall density floor).
+    void beginStep(Real dt)
+    {
+        stepDt_ = dt;
+        if constexpr (detail::HasMaterialBeginStep<Material, ParticleSet<Dim>>::value)
+            material_.beginStep(particles_);
+    }
     // v~ - v of every particle and ghost at the last evaluation (empty with the term off).
     const std::vector<Vec<Dim>>& transportOffset() const { return transportOffset_; }
     bool movesParticle(std::size_t i) const { return material_.moves(particles_, i); }
@@ -263,6 +274,16 @@ public:
     auto allowWallSuction(bool allow) -> decltype(std::declval<M&>().allowWallSuction(allow))
     {
         material_.allowWallSuction(allow);
+    }
+    template <class M = Material>
+    auto floorWallDensity(bool floor) -> decltype(std::declval<M&>().floorWallDensity(floor))
+    {
+        material_.floorWallDensity(floor);
+    }
+    template <class M = Material>
+    auto wallsMayPull() const -> decltype(std::declval<const M&>().wallsMayPull())
+    {
+        return material_.wallsMayPull();
     }
     template <class M = Material>
     auto evolveInterfaceDensity(bool e) -> decltype(std::declval<M&>().evolveInterfaceDensity(e))

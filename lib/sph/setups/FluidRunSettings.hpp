@@ -4,6 +4,8 @@
 //
 // Usage (system/sphSchemes, besides RunSettings' entries and the scheme words):
 //   interfaceDensity     fixed;    // boundary particles only: fixed (seed §4.2) | evolving
+//   wallDensityFloor     no;       // boundary particles only: yes raises a wall particle's
+//                                  // density to rho0 at each step's start (WeaklyCompressibleFluid)
 #pragma once
 
 #include "sph/boundary/GhostWalls.hpp"
@@ -51,6 +53,7 @@ inline void onlyWithWalls(const io::Dictionary& schemes, const std::string& key,
 struct FluidRunSettings : RunSettings
 {
     bool interfaceDensityEvolves = false;
+    bool wallDensityFloor = false;
     std::string timeIntegration;  // the scheme of system/sphSchemes (checked against the Model)
     FluidProperties fluid;
 
@@ -66,6 +69,9 @@ struct FluidRunSettings : RunSettings
         s.timeIntegration = schemes.get<std::string>("timeIntegration");
         onlyWithWalls(schemes, "interfaceDensity", "boundaryParticles", "boundary particles");
         onlyWithWalls(schemes, "ghostVelocity", "ghostParticles", "ghostParticles walls");
+        onlyWithWalls(schemes, "wallDensityFloor", "boundaryParticles", "boundary particles");
+        if (schemes.found("wallDensityFloor"))
+            s.wallDensityFloor = schemes.get<bool>("wallDensityFloor");
         if (schemes.found("interfaceDensity"))
             s.interfaceDensityEvolves =
                 schemes.getWord("interfaceDensity", {"fixed", "evolving"}) == "evolving";
@@ -160,6 +166,18 @@ void runFluidScene(Scene& scene, const FluidRunSettings& settings, io::CaseFiles
         else scene.migrate();
     };
     scene.evolveInterfaceDensity(settings.interfaceDensityEvolves);
+    // wallDensityFloor (boundary-particle walls only, checked when read).
+    if (settings.wallDensityFloor)
+    {
+        if (scene.wallsMayPull())
+            settings.schemes->fatal("wallDensityFloor",
+                                    "wallDensityFloor yes: this application's walls are always "
+                                    "wetted and may pull (internal flow); a density floor does "
+                                    "not apply");
+        scene.floorWallDensity(true);
+        std::printf("Walls   : boundary-particle density floored at rho0 = %g kg/m^3 at each "
+                    "step's start (wallDensityFloor yes)\n", scene.eos().rho0());
+    }
     loop.stopRequested = stopRequested;
     loop.afterWrite = [&](Real t) {
         functions.executeAtWrite({t, loop.step(), loop.lastDeltaT()},

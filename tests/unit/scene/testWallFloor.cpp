@@ -86,3 +86,48 @@ BOOST_AUTO_TEST_CASE(with_wall_suction_allowed_the_same_surface_pulls)
     scene.allowWallSuction(true);
     BOOST_TEST(largestPull(scene) > 10.0);
 }
+
+// 'wallDensityFloor yes': a wall the fluid drained from (all boundary particles 1% below rho0,
+// the fluid 1% below rho0 too) is raised to rho0 at the step's start; the fluid keeps its state.
+BOOST_AUTO_TEST_CASE(the_density_floor_raises_drained_wall_particles_to_rho0)
+{
+    auto scene = fluidAboveWall(0.99 * rho0);
+    auto& ps = scene.particles();
+    for (std::size_t i = 0; i < ps.realCount(); ++i) ps.rho[i] = 0.99 * rho0;
+    scene.evolveInterfaceDensity(true);
+    scene.floorWallDensity(true);
+    scene.beginStep(1e-5);
+    for (std::size_t i = 0; i < ps.realCount(); ++i)
+    {
+        const bool fluid = ps.type[i] == static_cast<int>(ParticleType::Fluid);
+        BOOST_TEST(ps.rho[i] == (fluid ? 0.99 * rho0 : rho0));
+    }
+}
+
+// Why: fluid coming back onto a drained wall. The first fluid row moves towards the wall at
+// 0.5 m/s; every other particle is at rho0 except the drained wall (0.99 rho0). After one step
+// the wall with the floor is compressed above rho0 and pushes (p > p0 on its particles next to
+// the fluid); without the floor it is still below rho0, its pressure held at p0: soft.
+BOOST_AUTO_TEST_CASE(a_floored_wall_pushes_back_at_once_when_the_fluid_returns)
+{
+    auto stepOnto = [](bool floor) {
+        auto scene = fluidAboveWall(0.99 * rho0);
+        auto& ps = scene.particles();
+        for (std::size_t i = 0; i < ps.realCount(); ++i)
+        {
+            if (ps.type[i] != static_cast<int>(ParticleType::Fluid)) ps.rho[i] = 0.99 * rho0;
+            else if (ps.x[i][1] < 1.5 * dx) ps.v[i] = Vec<2>(0, -0.5);
+        }
+        scene.evolveInterfaceDensity(true);
+        scene.floorWallDensity(floor);
+        integrators::PredictorCorrector<2> integrator;
+        integrator.step(scene, 0.0, 2e-5);
+        scene.computeRates(2e-5);  // pressures of the new state
+        double pMax = 0;
+        for (std::size_t i = 0; i < ps.realCount(); ++i)
+            if (ps.type[i] != static_cast<int>(ParticleType::Fluid)) pMax = std::max(pMax, ps.p[i]);
+        return pMax;
+    };
+    BOOST_TEST(stepOnto(false) == 0.0);
+    BOOST_TEST(stepOnto(true) > 1.0);  // [Pa]: B (1+e)^7 - B with e = dt drho/dt / rho0
+}
