@@ -238,7 +238,7 @@ std::string ArgList::usage() const
                     version() + ")\n\n" + description_ + "\n\nOptions:\n";
     const auto line = [&s](const std::string& option, const std::string& help) {
         s += "  " + option;
-        if (option.size() > 12) s += "\n" + std::string(14, ' ');
+        if (option.size() >= 12) s += "\n" + std::string(14, ' ');
         else s += std::string(12 - option.size(), ' ');
         std::string text = help;
         for (std::size_t at; (at = text.find('\n')) != std::string::npos;)
