@@ -32,3 +32,11 @@ if(SPH_BUILD_TESTS)
              COMMAND bash -c "rm -rf modelCost && ${CMAKE_CURRENT_SOURCE_DIR}/modelCost/run -repeats 1 -out modelCost couette && grep -q 'terms (continuity densityDiffusion pressure Morris xsph transportVelocity)' modelCost/results/modelCost.md && grep -Eq '^\\| the high-Re cure[^|]*\\| 920 \\|' modelCost/results/modelCost.md && grep -Eq '^Fields \\(tutorial\\): [0-9.]+ bytes per particle: particles ' modelCost/results/modelCost.md && grep -Eq '^\\| leapfrog \\| 800 \\| [0-9]+ \\| [0-9]+ \\|' modelCost/results/modelCost.md")
     set_tests_properties(modelCost_smoke PROPERTIES LABELS smoke)
 endif()
+if(SPH_BUILD_TESTS)
+    # The 3D yardstick (benchmarks/damBreak3D): its case keeps DualSPHysics' particle counts,
+    # ./front reads the start right, ./scaling runs a 3,000-particle case (about 20 s).
+    add_test(NAME damBreak3D_smoke
+             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/damBreak3D/smoke ${CMAKE_CURRENT_BINARY_DIR}/damBreak3DSmoke)
+    set_tests_properties(damBreak3D_smoke PROPERTIES LABELS smoke TIMEOUT 120
+                         ENVIRONMENT "SPH_BIN=${CMAKE_BINARY_DIR}/bin")
+endif()
