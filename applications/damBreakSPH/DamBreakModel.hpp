@@ -29,4 +29,7 @@ struct DamBreakModel
                                            sph::terms::XsphCorrection, sph::terms::BodyForce<2>>,
                       sph::boundary::BoundaryParticles<2>>
 {
+    // Besides the scene's, walls' and terms' entries of system/sphSchemes: open sides
+    // (setups/FluidRunSettings.hpp), for a free surface that may leave the domain.
+    static std::vector<std::string> keywords() { return {"openSides"}; }
 };

@@ -38,4 +38,7 @@ struct FluidSPHModel
                                            sph::terms::BodyForce<Dim>>,
                       sph::modules::GeometryWalls<Dim>>
 {
+    // Besides the scene's, walls' and terms' entries of system/sphSchemes: open sides
+    // (setups/FluidRunSettings.hpp), for a free surface that may leave the domain.
+    static std::vector<std::string> keywords() { return {"openSides"}; }
 };

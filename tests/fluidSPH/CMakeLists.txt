@@ -15,7 +15,20 @@ add_test(NAME fluidSPH_badInput
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/badInputs.sh ${CMAKE_BINARY_DIR}/bin
                  ${PROJECT_SOURCE_DIR}/tutorials ${CMAKE_CURRENT_SOURCE_DIR}/damBreak3D
                  ${fluidWork}/badInput)
+# openSides: fluid leaving an open tank is removed (the guard stops it without), the output and
+# log agree, bad input; and a restart between two removals continues bit-identically.
+add_test(NAME fluidSPH_openSides
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/openSides.sh ${CMAKE_BINARY_DIR}/bin
+                 ${PROJECT_SOURCE_DIR}/tutorials ${fluidWork}/openSides)
+if(SPH_WITH_MPI)
+    set_tests_properties(fluidSPH_openSides PROPERTIES ENVIRONMENT "SPH_TEST_MPI=1")
+endif()
+add_test(NAME fluidSPH_openSidesRestart
+         COMMAND ${PROJECT_SOURCE_DIR}/tests/regression/restartExact.sh ${CMAKE_BINARY_DIR}/bin
+                 ${PROJECT_SOURCE_DIR}/tutorials/fluidDamBreak2D ${fluidWork}/openSidesRestart 0.12
+                 restart "${CMAKE_CURRENT_SOURCE_DIR}/openTopCase.sh open")
 set_tests_properties(fluidSPH_damBreakEquivalent fluidSPH_3D fluidSPH_restart3D fluidSPH_badInput
+                     fluidSPH_openSides fluidSPH_openSidesRestart
                      PROPERTIES LABELS regression TIMEOUT 300)
 # -parallel: byte-identical to the serial run on 1, 2 and 3 processes (tests/parallel's script),
 # the 2D tutorial and the 3D case, recursive bisection.

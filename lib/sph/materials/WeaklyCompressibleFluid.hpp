@@ -108,8 +108,9 @@ public:
         return evolvesDensity(ps, i) ? PairSums::DensityOnly : PairSums::None;
     }
 
-    // Nothing of its own to reorder, checkpoint or report.
+    // Nothing of its own to reorder, remove, checkpoint or report.
     void permute(const std::vector<std::size_t>&) {}
+    void truncate(std::size_t) {}
     void addMemoryUse(MemoryUse&) const {}
 
     const Eos& eos() const { return eos_; }

@@ -166,6 +166,15 @@ public:
         if (!wallDistance.empty()) permuteField(wallDistance, order);
     }
 
+    // Keep the first n real particles only (after a permuteReal that put the ones to drop
+    // last: Scene::removeReal). Ghosts must have been cleared.
+    void truncateReal(std::size_t n)
+    {
+        resizeAll(n);
+        if (wallDistance.size() > n) wallDistance.resize(n);
+        realCount_ = n;
+    }
+
     template <class T, class Index>
     static void permuteField(std::vector<T>& field, const std::vector<Index>& order)
     {

@@ -141,6 +141,9 @@ public:
     // Continue from this checkpoint (restore() puts it back).
     void resumeFrom(io::CheckpointData checkpoint) { resume_ = std::move(checkpoint); }
     bool resuming() const { return resume_.has_value(); }
+    // Open sides (fluid leaving the domain through them is removed): a checkpoint may hold
+    // fewer fluid particles than the case generates.
+    void fluidMayLeave(bool may) { fluidMayLeave_ = may; }
 
     // A fresh start: checkpoints of an earlier run in this case would be mistaken for this one's.
     void startAfresh()
@@ -172,7 +175,7 @@ public:
                 processes_.maxLong(scene_.particles().wallDistance.empty() ? 0 : 1) != 0;
             scene_.particles() = restoreParticles<Dim>(d, counts, wallDistances);
         }
-        else scene_.particles() = restoreParticles<Dim>(d, scene_.particles());
+        else scene_.particles() = restoreParticles<Dim>(d, scene_.particles(), fluidMayLeave_);
         at.time = d.time;
         at.step = d.step;
         at.deltaT = d.deltaT;
@@ -509,6 +512,7 @@ private:
     long lastCheckpointStep_ = -1;
     Clock::time_point lastCheckpointClock_;
     std::optional<io::CheckpointData> resume_;
+    bool fluidMayLeave_ = false;
     struct LastGood
     {
         ParticleSet<Dim> particles;

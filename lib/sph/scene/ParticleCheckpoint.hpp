@@ -48,10 +48,12 @@ std::map<std::int64_t, std::size_t> particlesPerType(const ParticleSet<Dim>& ps)
 // The particles of a checkpoint. 'expected' is how many particles of each type the case
 // generates: the checkpoint must hold as many (else the geometry changed since it was written);
 // 'wallDistances': whether the case's walls give each particle its wall distance.
+// 'fluidMayLeave': the case has open sides (fluid leaving through them is removed), so the
+// checkpoint may hold fewer fluid particles than the case generates, never more.
 template <int Dim>
 ParticleSet<Dim> restoreParticles(const io::CheckpointData& d,
-                                  const std::map<std::int64_t, std::size_t>& countHere,
-                                  bool wallDistances)
+                                  std::map<std::int64_t, std::size_t> countHere,
+                                  bool wallDistances, bool fluidMayLeave = false)
 {
     if (d.dim != Dim)
         throw FatalError(d.source, 0, "", "the checkpoint is " + std::to_string(d.dim) +
@@ -62,8 +64,6 @@ ParticleSet<Dim> restoreParticles(const io::CheckpointData& d,
     // As many particles of each type as the case generates (any type but ghosts, which are
     // never stored).
     std::map<std::int64_t, std::size_t> countThere;
-    std::size_t expectedCount = 0;
-    for (const auto& [t, k] : countHere) expectedCount += k;
     for (auto t : type)
     {
         if (t < 0 || t > 1000 || t == static_cast<int>(ParticleType::Ghost))
@@ -71,6 +71,13 @@ ParticleSet<Dim> restoreParticles(const io::CheckpointData& d,
                                                       " cannot be in a checkpoint");
         ++countThere[t];
     }
+    const auto fluid = static_cast<std::int64_t>(ParticleType::Fluid);
+    if (fluidMayLeave && countThere[fluid] <= countHere[fluid])
+        countHere[fluid] = countThere[fluid];
+    if (countThere[fluid] == 0) countThere.erase(fluid);
+    if (countHere[fluid] == 0) countHere.erase(fluid);
+    std::size_t expectedCount = 0;
+    for (const auto& [t, k] : countHere) expectedCount += k;
     if (n != expectedCount || countHere != countThere)
         throw FatalError(d.source, 0, "",
                          "the checkpoint holds " + std::to_string(n) +
@@ -102,9 +109,11 @@ ParticleSet<Dim> restoreParticles(const io::CheckpointData& d,
 
 // The particles of a checkpoint, checked against 'expected', the set the case generates.
 template <int Dim>
-ParticleSet<Dim> restoreParticles(const io::CheckpointData& d, const ParticleSet<Dim>& expected)
+ParticleSet<Dim> restoreParticles(const io::CheckpointData& d, const ParticleSet<Dim>& expected,
+                                  bool fluidMayLeave = false)
 {
-    return restoreParticles<Dim>(d, particlesPerType(expected), !expected.wallDistance.empty());
+    return restoreParticles<Dim>(d, particlesPerType(expected), !expected.wallDistance.empty(),
+                                 fluidMayLeave);
 }
 
 } // namespace sph

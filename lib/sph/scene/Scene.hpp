@@ -155,6 +155,34 @@ public:
             ParticleSet<Dim>::permuteField(rates_, cl.sortedIndex());
     }
 
+    // Remove the real particles flagged in 'drop' (one flag per real particle: fluid that left
+    // the domain through an open side), keeping the others in their order; the material's
+    // fields and the rates go with their particles. Serial scenes only (a decomposed run
+    // refuses open sides). Returns the number removed.
+    std::size_t removeReal(const std::vector<char>& drop)
+    {
+        const std::size_t n = particles_.realCount();
+        std::vector<std::size_t> order;
+        order.reserve(n);
+        for (std::size_t i = 0; i < n; ++i)
+            if (!drop[i]) order.push_back(i);
+        const std::size_t kept = order.size();
+        if (kept == n) return 0;
+        for (std::size_t i = 0; i < n; ++i)
+            if (drop[i]) order.push_back(i);
+        particles_.clearGhosts();
+        particles_.permuteReal(order);
+        particles_.truncateReal(kept);
+        material_.permute(order);
+        material_.truncate(kept);
+        if (rates_.size() == n)
+        {
+            ParticleSet<Dim>::permuteField(rates_, order);
+            rates_.resize(kept);
+        }
+        return n - kept;
+    }
+
     // Domain decomposition (parallel/ParticleDistribution.hpp). distributeOver: every process
     // built the whole set; each keeps the particles of its own cells, sorted as sortByCell
     // does. migrate: between sorts, particles that left their process's cells go to their

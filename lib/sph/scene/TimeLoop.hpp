@@ -125,6 +125,8 @@ public:
 
     // What may end the run before endTime ("steady state"), for the log's ETA.
     void mayStopAt(std::string earlyStop) { log_.mayStopAt(std::move(earlyStop)); }
+    // Open sides: a checkpoint may hold fewer fluid particles than the case generates.
+    void fluidMayLeave(bool may) { checkpointer_.fluidMayLeave(may); }
 
     // Continue from this checkpoint when run() starts (instead of writing the initial state).
     void resumeFrom(io::CheckpointData checkpoint)

@@ -6,6 +6,12 @@
 //   interfaceDensity     fixed;    // boundary particles only: fixed (seed §4.2) | evolving
 //   wallDensityFloor     no;       // boundary particles only: yes raises a wall particle's
 //                                  // density to rho0 at each step's start (WeaklyCompressibleFluid)
+//   openSides            (yMax);   // where the application's Model allows it (damBreakSPH,
+//                                  // fluidSPH): sides of the domain box (xMin xMax yMin yMax zMin
+//                                  // zMax) the fluid may leave through, as through a tank's open
+//                                  // top; a fluid particle past one is removed (the log counts
+//                                  // them). Default (): none, and a particle more than the box's
+//                                  // size outside stops the run (the blow-up guard).
 #pragma once
 
 #include "sph/boundary/GhostWalls.hpp"
@@ -24,7 +30,9 @@
 #include <iostream>
 #include <string>
 #include <type_traits>
+#include <ostream>
 #include <utility>
+#include <vector>
 
 namespace sph::setups
 {
@@ -50,8 +58,36 @@ inline void onlyWithWalls(const io::Dictionary& schemes, const std::string& key,
                                " only");
 }
 
+// A side of the domain box: axis and which end.
+struct DomainSide
+{
+    int axis = 0;
+    bool upper = false;
+};
+
+// openSides: the words of system/sphSchemes' list, for a Dim-dimensional case.
+inline std::vector<DomainSide> readOpenSides(const io::Dictionary& schemes, int dim)
+{
+    std::vector<DomainSide> sides;
+    if (!schemes.found("openSides")) return sides;
+    const char* names[] = {"xMin", "xMax", "yMin", "yMax", "zMin", "zMax"};
+    for (const auto& word : schemes.get<std::vector<std::string>>("openSides"))
+    {
+        int k = 0;
+        while (k < 2 * dim && word != names[k]) ++k;
+        if (k == 2 * dim)
+            schemes.fatal("openSides", "openSides: '" + word + "' is not a side of the " +
+                                           std::to_string(dim) + "D domain box (" +
+                                           (dim == 2 ? "xMin xMax yMin yMax" :
+                                                       "xMin xMax yMin yMax zMin zMax") + ")");
+        sides.push_back({k / 2, k % 2 == 1});
+    }
+    return sides;
+}
+
 struct FluidRunSettings : RunSettings
 {
+    std::vector<DomainSide> openSides;  // where fluid leaving the domain is removed
     bool interfaceDensityEvolves = false;
     bool wallDensityFloor = false;
     std::string timeIntegration;  // the scheme of system/sphSchemes (checked against the Model)
@@ -75,6 +111,7 @@ struct FluidRunSettings : RunSettings
         if (schemes.found("interfaceDensity"))
             s.interfaceDensityEvolves =
                 schemes.getWord("interfaceDensity", {"fixed", "evolving"}) == "evolving";
+        s.openSides = readOpenSides(schemes, Model::dim);
         s.fluid = FluidProperties::read(files, nuElsewhere);
         s.readStart(files, program, args);
         return s;
@@ -95,6 +132,92 @@ void logTransportVelocity(const Scene& scene, const FluidProperties& fluid)
                         pb, pb / (fluid.rho0 * fluid.c0 * fluid.c0));
     }
 }
+
+// The open sides of a fluid scene (openSides in system/sphSchemes): after each step, fluid
+// particles past one of them are removed, as water leaving a tank through its open top (what
+// DualSPHysics does with particles leaving its domain, and interFoam's open atmosphere
+// boundary). The log reports each removal and the total mass removed.
+template <class Scene>
+class OpenSides
+{
+public:
+    OpenSides(Scene& scene, const FluidRunSettings& settings, std::ostream& log)
+        : scene_(scene), sides_(settings.openSides), log_(log)
+    {
+        if (sides_.empty()) return;
+        if (scene.distribution())
+            settings.schemes->fatal("openSides", "openSides: removing particles is not "
+                                                 "available in a decomposed run (-parallel) yet");
+        const auto& domain = scene.domain();
+        const char* axes = "xyz";
+        std::string names;
+        for (const auto& side : sides_)
+        {
+            if (domain.periodic[side.axis])
+                settings.schemes->fatal("openSides", std::string("openSides: the ") +
+                                                         axes[side.axis] +
+                                                         " axis is periodic; a periodic side "
+                                                         "cannot be open");
+            names += std::string(names.empty() ? "" : ", ") + axes[side.axis] +
+                     (side.upper ? "Max" : "Min") + " = " +
+                     std::to_string(side.upper ? domain.upper[side.axis]
+                                               : domain.lower[side.axis]);
+        }
+        const auto& ps = scene.particles();
+        for (std::size_t i = 0; i < ps.realCount(); ++i)
+            if (ps.type[i] == static_cast<int>(ParticleType::Fluid)) fluidMass0_ += ps.m[i];
+        log_ << "Domain  : open sides " << names
+             << " (fluid leaving through them is removed: openSides)\n";
+    }
+
+    bool on() const { return !sides_.empty(); }
+
+    void removeLeaving(Real t)
+    {
+        if (sides_.empty()) return;
+        auto& ps = scene_.particles();
+        const auto& domain = scene_.domain();
+        const std::size_t n = ps.realCount();
+        std::vector<char> drop(n, 0);
+        std::size_t count = 0;
+        Real mass = 0;
+        for (std::size_t i = 0; i < n; ++i)
+        {
+            if (ps.type[i] != static_cast<int>(ParticleType::Fluid)) continue;
+            for (const auto& side : sides_)
+                if (side.upper ? ps.x[i][side.axis] > domain.upper[side.axis]
+                               : ps.x[i][side.axis] < domain.lower[side.axis])
+                {
+                    drop[i] = 1;
+                    ++count;
+                    mass += ps.m[i];
+                    break;
+                }
+        }
+        if (count == 0) return;
+        scene_.removeReal(drop);
+        removed_ += count;
+        removedMass_ += mass;
+        log_ << "t = " << t << " s: " << count << " fluid particle(s) left through an open side, "
+             << "removed (" << removed_ << " in all, " << 100 * removedMass_ / fluidMass0_
+             << "% of the fluid's mass)\n";
+    }
+
+    void summary() const
+    {
+        if (sides_.empty()) return;
+        log_ << "Open sides: " << removed_ << " fluid particle(s) removed in this run, "
+             << 100 * removedMass_ / fluidMass0_ << "% of the fluid's mass at its start\n";
+    }
+
+private:
+    Scene& scene_;
+    std::vector<DomainSide> sides_;
+    std::ostream& log_;
+    Real fluidMass0_ = 0;
+    std::size_t removed_ = 0;
+    Real removedMass_ = 0;
+};
 
 // Run a built fluid scene to endTime as every fluid application does: .vtp/.pvd output, the
 // function objects of system/controlDict's 'functions' (the fluid monitor, on by default, probes,
@@ -156,9 +279,12 @@ void runFluidScene(Scene& scene, const FluidRunSettings& settings, io::CaseFiles
                     settings.timeIntegration.c_str(), loop.integrator().forceEvaluationsPerStep());
     }
     loop.mayStopAt(settings.mayStopAt);
+    OpenSides<Scene> openSides(scene, settings, std::cout);
+    loop.fluidMayLeave(openSides.on());
     if (settings.start) loop.resumeFrom(*settings.start);
     else functions.start({0.0, 0, 0.0});
     loop.afterStep = [&](Real t, long step, Real dt) {
+        openSides.removeLeaving(t);
         output.gather();
         functions.execute({t, step, dt});
         if (extraMonitor) extraMonitor(t);
@@ -187,6 +313,7 @@ void runFluidScene(Scene& scene, const FluidRunSettings& settings, io::CaseFiles
     loop.saveState = saveState;
     loop.restoreState = restoreState;
     loop.run();
+    openSides.summary();
     functions.end({loop.time(), loop.step(), loop.lastDeltaT()});
     std::printf("Wrote %zu time(s) to %s.pvd\n", writer.written().size(),
                 (files.dir() / writer.name()).string().c_str());
