@@ -34,7 +34,7 @@ prepare open
 echo "openSides (yMax);" >> system/sphSchemes
 timeout 120 "$bin/fluidSPH" > log 2> err || { cat err; fail "with openSides: exit code $?"; }
 grep -q "open sides yMax" log || fail "the log does not name the open side"
-removed=$(awk '/^Open sides:/ { print $3 }' log)
+removed=$(awk '/^Open sides, in all:/ { print $5 }' log)
 [ -n "$removed" ] && [ "$removed" -gt 0 ] || fail "no particle removed (log: '$removed')"
 /usr/bin/python3 - "$work/open" "$removed" <<'PY' || fail "the output does not show the removal"
 import sys, glob, re

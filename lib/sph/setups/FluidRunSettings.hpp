@@ -136,7 +136,7 @@ void logTransportVelocity(const Scene& scene, const FluidProperties& fluid)
 // The open sides of a fluid scene (openSides in system/sphSchemes): after each step, fluid
 // particles past one of them are removed, as water leaving a tank through its open top (what
 // DualSPHysics does with particles leaving its domain, and interFoam's open atmosphere
-// boundary). The log reports each removal and the total mass removed.
+// boundary). The log reports the removals at each written time, and the total mass removed.
 template <class Scene>
 class OpenSides
 {
@@ -196,17 +196,27 @@ public:
         }
         if (count == 0) return;
         scene_.removeReal(drop);
+        if (sinceReport_ == 0) firstSinceReport_ = t;
+        sinceReport_ += count;
         removed_ += count;
         removedMass_ += mass;
-        log_ << "t = " << t << " s: " << count << " fluid particle(s) left through an open side, "
-             << "removed (" << removed_ << " in all, " << 100 * removedMass_ / fluidMass0_
-             << "% of the fluid's mass)\n";
     }
 
-    void summary() const
+    // The removals since the last report, once per written time (not one line per step).
+    void report(Real t)
+    {
+        if (sinceReport_ == 0) return;
+        log_ << "Open sides: " << sinceReport_ << " fluid particle(s) left between t = "
+             << firstSinceReport_ << " and " << t << " s, removed (" << removed_ << " in all, "
+             << 100 * removedMass_ / fluidMass0_ << "% of the fluid's mass)\n";
+        sinceReport_ = 0;
+    }
+
+    void summary(Real t)
     {
         if (sides_.empty()) return;
-        log_ << "Open sides: " << removed_ << " fluid particle(s) removed in this run, "
+        report(t);
+        log_ << "Open sides, in all: " << removed_ << " fluid particle(s) removed in this run, "
              << 100 * removedMass_ / fluidMass0_ << "% of the fluid's mass at its start\n";
     }
 
@@ -217,6 +227,8 @@ private:
     Real fluidMass0_ = 0;
     std::size_t removed_ = 0;
     Real removedMass_ = 0;
+    std::size_t sinceReport_ = 0;
+    Real firstSinceReport_ = 0;
 };
 
 // Run a built fluid scene to endTime as every fluid application does: .vtp/.pvd output, the
@@ -306,6 +318,7 @@ void runFluidScene(Scene& scene, const FluidRunSettings& settings, io::CaseFiles
     }
     loop.stopRequested = stopRequested;
     loop.afterWrite = [&](Real t) {
+        openSides.report(t);
         functions.executeAtWrite({t, loop.step(), loop.lastDeltaT()},
                                  static_cast<long>(writer.written().size()) - 1);
         if (afterWrite) afterWrite(t);
@@ -313,7 +326,7 @@ void runFluidScene(Scene& scene, const FluidRunSettings& settings, io::CaseFiles
     loop.saveState = saveState;
     loop.restoreState = restoreState;
     loop.run();
-    openSides.summary();
+    openSides.summary(loop.time());
     functions.end({loop.time(), loop.step(), loop.lastDeltaT()});
     std::printf("Wrote %zu time(s) to %s.pvd\n", writer.written().size(),
                 (files.dir() / writer.name()).string().c_str());
