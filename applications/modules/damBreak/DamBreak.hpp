@@ -72,6 +72,8 @@ public:
         scene_.emplace(tank_.particles(eos), tank_.domain(), kernel, eos,
                        Model::Terms::fromCase(ctx), tank_.walls());
         auto& scene = *scene_;
+        // The guard: through a wall once more than dx/2 behind its surface (BoundaryParticles).
+        scene.boundary().tolerateDepth(0.5 * dx_);
         if (!decomposition_) scene.sortByCell();
         std::size_t nFluid = 0;
         for (int t : scene.particles().type) nFluid += t == static_cast<int>(ParticleType::Fluid);

@@ -7,7 +7,8 @@
 //               than 3 dx from the wall, plus dx/2;
 // both dimensional and as Z = z/a, H = h/a, T = t sqrt(2 g / a) (a = column width), and the total
 // mass, kinetic, potential (about y = 0) and total energy, and the number of fluid particles
-// behind a wall (must stay 0). A case's entry may thin it out or switch it off:
+// behind a wall surface at any depth (0 in a sound run; the blow-up guard stops the run once one
+// is more than dx/2 behind). A case's entry may thin it out or switch it off:
 //   functions { damBreak { type damBreakFront; writeInterval 10; } }   // or: enabled no;
 #pragma once
 
@@ -23,7 +24,8 @@
 namespace sph::modules
 {
 
-// Walls: the scene's boundary, asked walls.crossed(x) whether a position lies behind a wall (a
+// Walls: the scene's boundary, asked walls.behindSurface(x) whether a position lies behind a wall
+// surface, at any depth (a
 // template parameter, not a std::function: it is asked once per particle each step).
 template <class Walls>
 class DamBreakMonitor : public functionObjects::FunctionObject
@@ -64,7 +66,7 @@ protected:
             mass += ps.m[i];
             ke += 0.5 * ps.m[i] * ps.v[i].squaredNorm();
             pe += ps.m[i] * g_ * x[1];
-            behind += walls_.crossed(x) ? 1 : 0;
+            behind += walls_.behindSurface(x) ? 1 : 0;
         }
         const Real T = now.time * std::sqrt(2 * g_ / a_);
         csv_.row({now.time, T, front, front / a_, height, height / a_, mass, ke, pe, ke + pe,

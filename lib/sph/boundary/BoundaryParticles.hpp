@@ -51,11 +51,25 @@ public:
     void setWallDistance(std::function<Real(const Vec<Dim>&)> distance) { distance_ = std::move(distance); }
     bool providesWallDistance() const { return static_cast<bool>(distance_); }
 
-    // True if x lies behind any wall surface.
+    // True if x lies behind a wall surface by more than the tolerated depth (0 unless
+    // tolerateDepth): the blow-up guard's test.
     bool crossed(const Vec<Dim>& x) const
+    {
+        return behindAnyWall(surfaces_, x, depth_) || (behindCurve_ && behindCurve_(x));
+    }
+    // True if x lies behind a plane wall surface at all (a monitor's count).
+    bool behindSurface(const Vec<Dim>& x) const
     {
         return behindAnyWall(surfaces_, x) || (behindCurve_ && behindCurve_(x));
     }
+    // A fluid particle counts as through a plane wall only once it is more than 'depth' behind
+    // the surface. The interface particles stand on the surface dx apart, and a fluid particle
+    // pressed into a corner can come to rest on the surface between two of them, a round-off
+    // behind it (the cubic spline's gradient vanishes as two particles meet, so the surface
+    // does not push it back there); with depth dx/2 it counts once it is deeper than the
+    // interface particles' own half spacing.
+    void tolerateDepth(Real depth) { depth_ = depth; }
+    Real toleratedDepth() const { return depth_; }
 
     const std::vector<PlaneWall<Dim>>& surfaces() const { return surfaces_; }
 
@@ -63,6 +77,7 @@ private:
     std::vector<PlaneWall<Dim>> surfaces_;
     std::function<bool(const Vec<Dim>&)> behindCurve_;
     std::function<Real(const Vec<Dim>&)> distance_;
+    Real depth_ = 0;
 };
 
 } // namespace sph::boundary

@@ -42,12 +42,13 @@ struct PlaneWall
     Vec<Dim> velocity;   // rigid wall velocity (tangential for a sliding plate)
 };
 
-// True if x lies behind (outside) any of the planes: the wall-crossing test of every wall model.
+// True if x lies behind (outside) any of the planes, by more than 'depth': the wall-crossing
+// test of every wall model.
 template <int Dim>
-bool behindAnyWall(const std::vector<PlaneWall<Dim>>& walls, const Vec<Dim>& x)
+bool behindAnyWall(const std::vector<PlaneWall<Dim>>& walls, const Vec<Dim>& x, Real depth = 0)
 {
     for (const auto& wall : walls)
-        if (wall.fluidSide * (x[wall.axis] - wall.position) < 0) return true;
+        if (wall.fluidSide * (x[wall.axis] - wall.position) < -depth) return true;
     return false;
 }
 

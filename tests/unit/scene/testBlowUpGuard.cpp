@@ -4,6 +4,7 @@
 #define BOOST_TEST_MODULE testBlowUpGuard
 #include <boost/test/unit_test.hpp>
 
+#include "sph/boundary/BoundaryParticles.hpp"
 #include "sph/scene/BlowUpGuard.hpp"
 
 #include <limits>
@@ -79,4 +80,30 @@ BOOST_AUTO_TEST_CASE(wallCrossingAndFirstFailure)
     ps.type[3] = static_cast<int>(ParticleType::Wall);
     ps.rho[9] = 1000;
     BOOST_TEST(!guard().check(ps, [](const Vec<2>& x) { return x[1] < 0; }));
+}
+
+// Boundary-particle walls with a tolerated depth (damBreakSPH: dx/2): a fluid particle resting on
+// the floor's surface a round-off behind it, or up to the depth, is behind the surface (the
+// monitor counts it) but has not crossed the wall; past the depth it has, and the guard stops.
+BOOST_AUTO_TEST_CASE(wallCrossingDepth)
+{
+    const Real dx = 0.2;
+    boundary::BoundaryParticles<2> floor({{1, 0.0, +1, Vec<2>::Zero()}});
+    floor.tolerateDepth(0.5 * dx);
+    const auto crossed = [&](const Vec<2>& x) { return floor.crossed(x); };
+    auto ps = lattice();
+    for (const Real y : {-3.6e-8, -0.49 * dx})
+    {
+        ps.x[3][1] = y;
+        BOOST_TEST(floor.behindSurface(ps.x[3]));
+        BOOST_TEST(!guard().check(ps, crossed), "y = " << y);
+    }
+    ps.x[3][1] = -0.51 * dx;
+    const auto msg = guard().check(ps, crossed);
+    BOOST_REQUIRE(msg);
+    BOOST_TEST(msg->find("particle id 3 (fluid) failed: the particle crossed a wall") != std::string::npos, *msg);
+    // Without a tolerated depth (every other boundary-particle wall) any depth is a crossing.
+    boundary::BoundaryParticles<2> strict({{1, 0.0, +1, Vec<2>::Zero()}});
+    BOOST_TEST(strict.crossed(Vec<2>(0.1, -3.6e-8)));
+    BOOST_TEST(!strict.crossed(Vec<2>(0.1, 0.0)));
 }
