@@ -325,7 +325,15 @@ void runFluidScene(Scene& scene, const FluidRunSettings& settings, io::CaseFiles
     };
     loop.saveState = saveState;
     loop.restoreState = restoreState;
-    loop.run();
+    try
+    {
+        loop.run();
+    }
+    catch (...)  // a blow-up: what had left before it is part of its diagnosis
+    {
+        openSides.summary(loop.time());
+        throw;
+    }
     openSides.summary(loop.time());
     functions.end({loop.time(), loop.step(), loop.lastDeltaT()});
     std::printf("Wrote %zu time(s) to %s.pvd\n", writer.written().size(),
