@@ -55,11 +55,6 @@ public:
         const auto& F = scene.rates();
         const Real half = 0.5 * dt;
 
-        // dx/dt is read for all particles before any velocity changes (XSPH reads neighbours).
-        positionRate_.resize(n);
-#pragma omp parallel for schedule(static) if (n > 1024)
-        for (std::size_t i = 0; i < n; ++i) positionRate_[i] = scene.positionRate(i);
-
         vHalf_.resize(n);
         rhoHalf_.resize(n);
 #pragma omp parallel for schedule(static) if (n > 1024)
@@ -69,9 +64,11 @@ public:
             rhoHalf_[i] = ps.rho[i];
             if (scene.movesParticle(i))
             {
+                // positionRate = v^n (+ xsph^n), read before v_i changes; the drift takes
+                // v^{n+1/2} (+ xsph^n).
+                const Vec<Dim> positionRate = scene.positionRate(i);
                 vHalf_[i] += half * F[i].dvdt;
-                // positionRate = v^n (+ xsph^n); the drift takes v^{n+1/2} (+ xsph^n).
-                ps.x[i] += dt * (positionRate_[i] + half * F[i].dvdt);
+                ps.x[i] += dt * (positionRate + half * F[i].dvdt);
                 scene.wrap(ps.x[i]);
                 ps.v[i] = vHalf_[i] + half * F[i].dvdt;
             }
@@ -149,7 +146,6 @@ public:
     MemoryGroup memoryUse() const
     {
         MemoryGroup g{"integrator", {}};
-        g.add("positionRate", positionRate_);
         g.add("vHalf", vHalf_);
         g.add("rhoHalf", rhoHalf_);
         return g;
@@ -157,7 +153,7 @@ public:
 
 private:
     bool primed_ = false;
-    std::vector<Vec<Dim>> positionRate_, vHalf_;
+    std::vector<Vec<Dim>> vHalf_;
     std::vector<Real> rhoHalf_;
 };
 

@@ -91,7 +91,6 @@ public:
         g.add("v0", v0_);
         g.add("rho0", rho0_);
         g.add("S0", S0_);
-        g.add("positionRate", positionRate_);
         return g;
     }
 
@@ -103,16 +102,13 @@ private:
         auto& ps = scene.particles();
         const auto& rates = scene.rates();
         const std::size_t n = ps.realCount();
-        // dx/dt is read for all particles before any velocity changes (XSPH reads neighbours).
-        positionRate_.resize(n);
-#pragma omp parallel for schedule(static) if (n > 1024)
-        for (std::size_t i = 0; i < n; ++i) positionRate_[i] = scene.positionRate(i);
 #pragma omp parallel for schedule(static) if (n > 1024)
         for (std::size_t i = 0; i < n; ++i)
         {
             if (scene.movesParticle(i))
             {
-                ps.x[i] = x0_[i] + tau * positionRate_[i];
+                // dx/dt of particle i's own state (SceneContract), read before v_i changes.
+                ps.x[i] = x0_[i] + tau * scene.positionRate(i);
                 scene.wrap(ps.x[i]);
                 ps.v[i] = v0_[i] + tau * rates[i].dvdt;
             }
@@ -128,7 +124,7 @@ private:
         }
     }
 
-    std::vector<Vec<Dim>> x0_, v0_, positionRate_;
+    std::vector<Vec<Dim>> x0_, v0_;
     std::vector<Real> rho0_;
     std::vector<Tensor<Dim>> S0_;
 };

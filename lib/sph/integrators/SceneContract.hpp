@@ -5,7 +5,9 @@
 //   static constexpr bool hasXsph, hasTransport, hasStress;   // what moves and what integrates
 //   particles(), rates() (dvdt, drhodt [, xsph, transport, dSdt]), mutableRates()
 //   computeRates(time)          the rates at the current state
-//   positionRate(i)             dx/dt: v, + the XSPH correction, + the transport offset
+//   positionRate(i)             dx/dt: v, + the XSPH correction, + the transport offset; of
+//                               particle i's own v and rates only (the integrators read it
+//                               just before they change v_i, and store no copy)
 //   movesParticle(i)            integrate x and v of particle i
 //   slidesParticle(i)           carry a boundary particle along at its own velocity (the sliding
 //                               Couette plate), else leave it where it is

@@ -218,10 +218,12 @@ BOOST_AUTO_TEST_CASE(memoryUseCountsEveryFieldTheSceneAllocates)
     BOOST_TEST(rates.fields[0].name == "dvdt,drhodt");
     BOOST_TEST(group("cells").bytes() >= n * sizeof(std::size_t));
 
-    // The integrator's copy of the state at the start of the step (x0 v0 rho0 positionRate).
+    // The integrator's copy of the state at the start of the step (x0 v0 rho0); dx/dt is read
+    // where it is used, not stored.
     integrators::PredictorCorrector<2> pc;
     pc.step(scene, 0.0, 1e-7);
-    BOOST_TEST(pc.memoryUse().bytes() >= n * (3 * sizeof(Vec<2>) + sizeof(Real)));
+    BOOST_TEST(pc.memoryUse().bytes() >= n * (2 * sizeof(Vec<2>) + sizeof(Real)));
+    for (const auto& f : pc.memoryUse().fields) BOOST_TEST(f.name != "positionRate");
 
     const std::string line = describeMemory(use, n);
     BOOST_TEST(line.find(" bytes per particle: particles ") != std::string::npos, line);
