@@ -106,8 +106,11 @@ public:
         for (const auto& r : F) d.push_back(r.drhodt);
         s["leapfrog.dvdt"] = flattenRateField<Dim>(F, [](auto& r) -> auto& { return r.dvdt; });
         s["leapfrog.drhodt"] = std::move(d);
-        if constexpr (Scene::hasXsph)
-            s["leapfrog.xsph"] = flattenRateField<Dim>(F, [](auto& r) -> auto& { return r.xsph; });
+        if constexpr (Scene::hasXsph)  // 0 while the term is off, as it sums none
+            s["leapfrog.xsph"] =
+                scene.xsphRates().empty()
+                    ? std::vector<double>(Dim * F.size(), 0.0)
+                    : flattenRateField<Dim>(scene.xsphRates(), [](auto& r) -> auto& { return r; });
         if constexpr (Scene::hasTransport)
             s["leapfrog.transport"] =
                 flattenRateField<Dim>(F, [](auto& r) -> auto& { return r.transport; });
@@ -129,8 +132,12 @@ public:
                                 [](auto& r) -> auto& { return r.dvdt; });
         for (std::size_t i = 0; i < n; ++i) F[i].drhodt = d[i];
         if constexpr (Scene::hasXsph)
-            unflattenRateField<Dim>(c.get("leapfrog.xsph", Dim * n), F,
-                                    [](auto& r) -> auto& { return r.xsph; });
+        {
+            auto& xsph = scene.mutableXsphRates();
+            xsph.resize(n);
+            unflattenRateField<Dim>(c.get("leapfrog.xsph", Dim * n), xsph,
+                                    [](auto& r) -> auto& { return r; });
+        }
         if constexpr (Scene::hasTransport)
         {
             // A checkpoint written by a program without the transport velocity has no a_b^n: 0.

@@ -3,7 +3,9 @@
 // message naming what is missing. Scene<Model, Material> keeps it; the integrators' unit tests'
 // oscillator keeps it too.
 //   static constexpr bool hasXsph, hasTransport, hasStress;   // what moves and what integrates
-//   particles(), rates() (dvdt, drhodt [, xsph, transport, dSdt]), mutableRates()
+//   particles(), rates() (dvdt, drhodt [, transport, dSdt]), mutableRates()
+//   xsphRates(), mutableXsphRates()   where hasXsph: the XSPH correction a particle (empty
+//                               while the term is off)
 //   computeRates(time)          the rates at the current state
 //   positionRate(i)             dx/dt: v, + the XSPH correction, + the transport offset; of
 //                               particle i's own v and rates only (the integrators read it

@@ -51,6 +51,8 @@ struct RecordOf<List<Terms...>>
 {
     template <int Dim>
     using type = terms::ComposeRates<Dim, Terms...>;
+    template <int Dim, class Excluded>
+    using without = terms::ComposeRatesWithout<Dim, Excluded, Terms...>;
 };
 template <class M, class P, class = void>
 struct HasMaterialBeginStep : std::false_type {};
@@ -69,8 +71,13 @@ public:
     using Terms = typename Model::Terms;
     using Boundary = typename Model::Boundary;
     using FieldView = typename Material::FieldView;
-    // d v/dt, d rho/dt and every field the listed terms declare.
+    // d v/dt, d rho/dt and every field the listed terms declare: what the pair loop sums.
     using SceneRates = typename detail::RecordOf<Terms>::template type<Dim>;
+    // What rates() keeps of it between evaluations: all but the XSPH correction, which has a
+    // vector of its own (xsphRates()), allocated only while the term is on (16 bytes a particle
+    // in 2D that a case with XSPH off does not pay).
+    using StoredRates =
+        typename detail::RecordOf<Terms>::template without<Dim, terms::XsphRate<Dim>>;
     // What moves a particle besides v (the integrators read these): the XSPH correction and the
     // transport velocity's offset, where a listed term declares them.
     static constexpr bool hasXsph = std::is_base_of_v<terms::XsphRate<Dim>, SceneRates>;
@@ -119,6 +126,10 @@ public:
         if constexpr (hasTransport)
             transport = terms_.template fieldActive<Dim, terms::TransportRate>();
         if (transport) updateTransportOffset();
+        bool xsph = false;
+        if constexpr (hasXsph) xsph = terms_.template fieldActive<Dim, terms::XsphRate>();
+        if (xsph) xsph_.resize(particles_.realCount());
+        else if (xsph_.capacity() > 0) std::vector<Vec<Dim>>().swap(xsph_);
         if (distribution_)
         {
             distribution_->exchangeHalo(particles_, kernel_.support(), domain_,
@@ -142,7 +153,9 @@ public:
     {
         if (distribution_)  // across processes, the rates with their particles
         {
-            distribution_->sortByCell(particles_, domain_, kernel_.support(), &rates_);
+            carryRates([&](auto* carried) {
+                distribution_->sortByCell(particles_, domain_, kernel_.support(), carried);
+            });
             return;
         }
         particles_.clearGhosts();
@@ -153,6 +166,8 @@ public:
         material_.permute(std::vector<std::size_t>(order.begin(), order.end()));
         if (rates_.size() == particles_.realCount())
             ParticleSet<Dim>::permuteField(rates_, cl.sortedIndex());
+        if (xsph_.size() == particles_.realCount())
+            ParticleSet<Dim>::permuteField(xsph_, cl.sortedIndex());
     }
 
     // Domain decomposition (parallel/ParticleDistribution.hpp). distributeOver: every process
@@ -165,6 +180,7 @@ public:
         distribution_ = &distribution;
         distribution.distributeReplicated(particles_, domain_, kernel_.support());
         rates_.clear();
+        xsph_.clear();
     }
     // keepOwnParticles: a restart gave every process the checkpoint's whole set (and the
     // integrator its rates); each keeps the particles of its own cells, in the checkpoint's
@@ -172,28 +188,39 @@ public:
     // particles: the leapfrog's next kick and the transport velocity's next offset read them.
     void keepOwnParticles()
     {
-        distribution_->distributeReplicated(particles_, domain_, kernel_.support(), false,
-                                            &rates_);
+        carryRates([&](auto* carried) {
+            distribution_->distributeReplicated(particles_, domain_, kernel_.support(), false,
+                                                carried);
+        });
     }
     void migrate()
     {
-        if (distribution_) distribution_->migrate(particles_, &rates_);
+        if (distribution_)
+            carryRates([&](auto* carried) { distribution_->migrate(particles_, carried); });
     }
     const Distribution* distribution() const { return distribution_; }
 
     // Integrator interface.
     ParticleSet<Dim>& particles() { return particles_; }
     const ParticleSet<Dim>& particles() const { return particles_; }
-    const std::vector<SceneRates>& rates() const { return rates_; }
-    std::vector<SceneRates>& mutableRates() { return rates_; }  // a restart's (Leapfrog)
+    const std::vector<StoredRates>& rates() const { return rates_; }
+    std::vector<StoredRates>& mutableRates() { return rates_; }  // a restart's (Leapfrog)
+    // The XSPH correction of every real particle at the last evaluation: empty while the term
+    // is off (and always without it); a restart's (Leapfrog) through mutableXsphRates.
+    const std::vector<Vec<Dim>>& xsphRates() const { return xsph_; }
+    std::vector<Vec<Dim>>& mutableXsphRates() { return xsph_; }
     // dr/dt: the velocity, plus the XSPH correction where a term declares it (seed eq. 22),
     // plus the transport velocity's offset dt/2 a_b where one does (TransportVelocity).
     Vec<Dim> positionRate(std::size_t i) const
     {
-        if constexpr (hasTransport && hasXsph)
-            return particles_.v[i] + rates_[i].xsph + transportOffsetOf(i);
-        else if constexpr (hasTransport) return particles_.v[i] + transportOffsetOf(i);
-        else if constexpr (hasXsph) return particles_.v[i] + rates_[i].xsph;
+        if constexpr (hasXsph)
+            if (!xsph_.empty())
+            {
+                if constexpr (hasTransport)
+                    return particles_.v[i] + xsph_[i] + transportOffsetOf(i);
+                else return particles_.v[i] + xsph_[i];
+            }
+        if constexpr (hasTransport) return particles_.v[i] + transportOffsetOf(i);
         else return particles_.v[i];
     }
     // The integrator announces each step's dt before it moves the particles: the transport
@@ -220,7 +247,8 @@ public:
     MemoryUse memoryUse() const
     {
         MemoryGroup rates{"rates", {}};
-        rates.add(SceneRates::fieldNames(), rates_);
+        rates.add(StoredRates::fieldNames(), rates_);
+        rates.add("xsph", xsph_);
         if (!transportOffset_.empty()) rates.add("transportOffset", transportOffset_);
         MemoryUse use{particles_.memoryUse(), rates, cells_.memoryUse()};
         material_.addMemoryUse(use);
@@ -320,7 +348,7 @@ private:
             const materials::PairSums sums = material_.pairSums(particles_, i);
             if (sums == materials::PairSums::None)
             {
-                rates_[i] = SceneRates{};
+                store(i, SceneRates{});
                 return;
             }
             const bool all = sums == materials::PairSums::All;
@@ -344,13 +372,49 @@ private:
                 });
             if (!all)
             {
-                rates_[i] = r;
+                store(i, r);
                 return;
             }
             terms_.particle(i, r);
             terms_.finish(f, i, r);
-            rates_[i] = r;
+            store(i, r);
         });
+    }
+
+    // Particle i's sums into rates_ and, while XSPH is on, xsph_.
+    void store(std::size_t i, const SceneRates& r)
+    {
+        rates_[i] = StoredRates::of(r);
+        if constexpr (hasXsph)
+            if (!xsph_.empty()) xsph_[i] = r.xsph;
+    }
+
+    // The distribution carries one record a particle with it (parallel/ParticleDistribution):
+    // the stored rates, joined to the XSPH correction while it is on.
+    template <class Carry>
+    void carryRates(Carry&& carry)
+    {
+        if constexpr (hasXsph)
+            if (!xsph_.empty() && xsph_.size() == rates_.size())
+            {
+                std::vector<SceneRates> joined(rates_.size());
+                for (std::size_t i = 0; i < rates_.size(); ++i)
+                {
+                    rates_[i].copyTo(joined[i]);
+                    joined[i].xsph = xsph_[i];
+                }
+                carry(&joined);
+                rates_.resize(joined.size());
+                xsph_.resize(joined.size());
+                for (std::size_t i = 0; i < joined.size(); ++i)
+                {
+                    rates_[i] = StoredRates::of(joined[i]);
+                    xsph_[i] = joined[i].xsph;
+                }
+                return;
+            }
+        xsph_.clear();
+        carry(&rates_);
     }
 
     // v~ - v = dt/2 a_b of particle i from its last rates (Adami et al.'s half-step kick).
@@ -395,7 +459,8 @@ private:
     // support-sized cells are hits instead of a third, benchmarks/README.md).
     using Cells = CellList<Dim, Material::cellReach>;
     Cells cells_;
-    std::vector<SceneRates> rates_;
+    std::vector<StoredRates> rates_;
+    std::vector<Vec<Dim>> xsph_;             // empty unless XSPH is on
     std::vector<Vec<Dim>> transportOffset_;  // empty unless the transport velocity is on
     Real stepDt_ = 0;
     bool slidingWalls_ = false;

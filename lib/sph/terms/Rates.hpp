@@ -106,14 +106,47 @@ struct RecordFrom<Dim, TypeSet<Fields...>>
             ((s += ",", s += Fields::fields), ...);
             return s;
         }
+        // This record's fields of a record that has them all (a larger composition), and back.
+        template <class From>
+        static type of(const From& r)
+        {
+            type t;
+            static_cast<Rates<Dim>&>(t) = r;
+            ((static_cast<Fields&>(t) = r), ...);
+            return t;
+        }
+        template <class To>
+        void copyTo(To& to) const
+        {
+            static_cast<Rates<Dim>&>(to) = *this;
+            ((static_cast<Fields&>(to) = static_cast<const Fields&>(*this)), ...);
+        }
     };
 };
+
+// The set without T.
+template <class Set, class T>
+struct Remove;
+template <class... S, class T>
+struct Remove<TypeSet<S...>, T>
+{
+    using type =
+        typename Collect<TypeSet<>, std::conditional_t<std::is_same_v<S, T>, void, S>...>::type;
+};
+
+template <int Dim, class... Terms>
+using FieldsOf = typename Collect<TypeSet<>, typename RateFieldOf<Dim, Terms>::type...>::type;
 } // namespace detail
 
 // The record of Rates<Dim> plus each distinct field the terms declare (a term without a Rate
 // adds nothing; two terms may share one field).
 template <int Dim, class... Terms>
-using ComposeRates = typename detail::RecordFrom<
-    Dim, typename detail::Collect<detail::TypeSet<>, typename detail::RateFieldOf<Dim, Terms>::type...>::type>::type;
+using ComposeRates = typename detail::RecordFrom<Dim, detail::FieldsOf<Dim, Terms...>>::type;
+
+// The same record without the field Excluded (a field a scene keeps in a vector of its own,
+// allocated only while its term is on: the XSPH correction); Record::of(r) copies the rest.
+template <int Dim, class Excluded, class... Terms>
+using ComposeRatesWithout = typename detail::RecordFrom<
+    Dim, typename detail::Remove<detail::FieldsOf<Dim, Terms...>, Excluded>::type>::type;
 
 } // namespace sph::terms
