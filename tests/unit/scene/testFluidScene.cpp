@@ -229,3 +229,50 @@ BOOST_AUTO_TEST_CASE(memoryUseCountsEveryFieldTheSceneAllocates)
     BOOST_TEST(line.find(" bytes per particle: particles ") != std::string::npos, line);
     BOOST_TEST(line.find("rates ") != std::string::npos, line);
 }
+
+// A Model that lists XSPH stores the correction only while the case switches it on (its own
+// vector, xsphRates(); the rate record keeps d v/dt and d rho/dt), and dx/dt adds it.
+BOOST_AUTO_TEST_CASE(xsphCorrectionIsStoredOnlyWhileOn)
+{
+    struct XsphModel : TestModel
+    {
+        using Terms = terms::TermList<terms::ContinuityEquation, terms::PressureGradient,
+                                      terms::XsphCorrection>;
+    };
+    using Walls = boundary::GhostWalls<2>;
+    auto scene = [](Real epsilon) {
+        auto cloud = randomCloud(7);
+        return FluidScene<XsphModel>(cloud.particles(), cloud.domain(), cloud.kernel(),
+                                     cloud.eos(),
+                                     XsphModel::Terms(terms::ContinuityEquation{},
+                                                      terms::PressureGradient{},
+                                                      terms::XsphCorrection(epsilon)),
+                                     Walls(std::vector<boundary::PlaneWall<2>>{}));
+    };
+    auto off = scene(0.0), on = scene(0.5);
+    off.computeRates(0.0);
+    on.computeRates(0.0);
+    const std::size_t n = on.particles().realCount();
+    static_assert(sizeof(FluidScene<XsphModel>::StoredRates) == sizeof(terms::Rates<2>));
+    BOOST_TEST(off.xsphRates().empty());
+    BOOST_TEST(on.xsphRates().size() == n);
+    auto ratesGroup = [](const MemoryUse& use) {
+        for (const auto& g : use)
+            if (g.name == "rates") return g;
+        return MemoryGroup{};
+    };
+    BOOST_TEST(ratesGroup(off.memoryUse()).fields.size() == 1u);
+    BOOST_TEST(ratesGroup(on.memoryUse()).bytes() >=
+               n * (sizeof(terms::Rates<2>) + sizeof(Vec<2>)));
+    Real largest = 0;
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        largest = std::max(largest, on.xsphRates()[i].norm());
+        const Vec<2> moved = on.particles().v[i] + on.xsphRates()[i];
+        BOOST_TEST((on.positionRate(i).array() == moved.array()).all());
+        BOOST_TEST((off.positionRate(i).array() == off.particles().v[i].array()).all());
+        // the same sums either way: the correction changes neither d v/dt nor d rho/dt
+        BOOST_TEST((on.rates()[i].dvdt - off.rates()[i].dvdt).norm() == 0.0);
+    }
+    BOOST_TEST(largest > 0.0);
+}
