@@ -55,11 +55,6 @@ public:
         const auto& F = scene.rates();
         const Real half = 0.5 * dt;
 
-        // dx/dt is read for all particles before any velocity changes (XSPH reads neighbours).
-        positionRate_.resize(n);
-#pragma omp parallel for schedule(static) if (n > 1024)
-        for (std::size_t i = 0; i < n; ++i) positionRate_[i] = scene.positionRate(i);
-
         vHalf_.resize(n);
         rhoHalf_.resize(n);
 #pragma omp parallel for schedule(static) if (n > 1024)
@@ -69,9 +64,11 @@ public:
             rhoHalf_[i] = ps.rho[i];
             if (scene.movesParticle(i))
             {
+                // positionRate = v^n (+ xsph^n), read before v_i changes; the drift takes
+                // v^{n+1/2} (+ xsph^n).
+                const Vec<Dim> positionRate = scene.positionRate(i);
                 vHalf_[i] += half * F[i].dvdt;
-                // positionRate = v^n (+ xsph^n); the drift takes v^{n+1/2} (+ xsph^n).
-                ps.x[i] += dt * (positionRate_[i] + half * F[i].dvdt);
+                ps.x[i] += dt * (positionRate + half * F[i].dvdt);
                 scene.wrap(ps.x[i]);
                 ps.v[i] = vHalf_[i] + half * F[i].dvdt;
             }
@@ -109,8 +106,11 @@ public:
         for (const auto& r : F) d.push_back(r.drhodt);
         s["leapfrog.dvdt"] = flattenRateField<Dim>(F, [](auto& r) -> auto& { return r.dvdt; });
         s["leapfrog.drhodt"] = std::move(d);
-        if constexpr (Scene::hasXsph)
-            s["leapfrog.xsph"] = flattenRateField<Dim>(F, [](auto& r) -> auto& { return r.xsph; });
+        if constexpr (Scene::hasXsph)  // 0 while the term is off, as it sums none
+            s["leapfrog.xsph"] =
+                scene.xsphRates().empty()
+                    ? std::vector<double>(Dim * F.size(), 0.0)
+                    : flattenRateField<Dim>(scene.xsphRates(), [](auto& r) -> auto& { return r; });
         if constexpr (Scene::hasTransport)
             s["leapfrog.transport"] =
                 flattenRateField<Dim>(F, [](auto& r) -> auto& { return r.transport; });
@@ -132,8 +132,12 @@ public:
                                 [](auto& r) -> auto& { return r.dvdt; });
         for (std::size_t i = 0; i < n; ++i) F[i].drhodt = d[i];
         if constexpr (Scene::hasXsph)
-            unflattenRateField<Dim>(c.get("leapfrog.xsph", Dim * n), F,
-                                    [](auto& r) -> auto& { return r.xsph; });
+        {
+            auto& xsph = scene.mutableXsphRates();
+            xsph.resize(n);
+            unflattenRateField<Dim>(c.get("leapfrog.xsph", Dim * n), xsph,
+                                    [](auto& r) -> auto& { return r; });
+        }
         if constexpr (Scene::hasTransport)
         {
             // A checkpoint written by a program without the transport velocity has no a_b^n: 0.
@@ -149,7 +153,6 @@ public:
     MemoryGroup memoryUse() const
     {
         MemoryGroup g{"integrator", {}};
-        g.add("positionRate", positionRate_);
         g.add("vHalf", vHalf_);
         g.add("rhoHalf", rhoHalf_);
         return g;
@@ -157,7 +160,7 @@ public:
 
 private:
     bool primed_ = false;
-    std::vector<Vec<Dim>> positionRate_, vHalf_;
+    std::vector<Vec<Dim>> vHalf_;
     std::vector<Real> rhoHalf_;
 };
 
