@@ -128,6 +128,8 @@ check interfaceDensityOnGhosts couette $S "interfaceDensity applies to boundary 
 check wallDensityFloorOnGhosts couette $S "wallDensityFloor applies to boundary particles only" "echo 'wallDensityFloor yes;' >> $S"
 check wallDensityFloorOnHill periodicHill $S "always wetted and may pull" "echo 'wallDensityFloor yes;' >> $S"
 check wallDensityFloorWord damBreak $S "wallDensityFloor" "echo 'wallDensityFloor maybe;' >> $S"
+check openSidesWord damBreak $S "'top' is not a side of the 2D domain box" "echo 'openSides (top);' >> $S"
+check openSidesInChannel couette $S "compiled without openSides" "echo 'openSides (yMax);' >> $S"
 check extrapolatedNoWallDistance damBreak $S "needs the distances" "echo 'noSlip extrapolated;' >> $S"
 check channelWallModelUnknown couette $S "offers wallModel ghostParticles or boundaryParticles" "sed -i 's/^wallModel .*/wallModel fixedParticles;/' $S"
 check ghostVelocityOnBoundaryParticles poiseuille $S "ghostVelocity applies to ghostParticles walls only" "sed -i 's/^wallModel .*/wallModel boundaryParticles;/' $S && echo 'ghostVelocity noSlip;' >> $S"
