@@ -195,6 +195,11 @@ public:
             ParticleSet<Dim>::permuteField(rates_, order);
             rates_.resize(kept);
         }
+        if (xsph_.size() == n)
+        {
+            ParticleSet<Dim>::permuteField(xsph_, order);
+            xsph_.resize(kept);
+        }
         return n - kept;
     }
 
