@@ -1,8 +1,8 @@
 // OscillatingPlateModel: the physics oscillatingPlateSPH is compiled with: the seed's elastic
 // solid of ringCollisionSPH (sph::SolidModel, scene/SolidScene.hpp), held by fixed particles
 // (the clamp), and, chosen per case by 'solidFormulation totalLagrangian;' in
-// system/sphSchemes, the total-Lagrangian solid (modules/oscillatingPlate/
-// TotalLagrangianPlate.hpp), which is stepped by kick-drift-kick: 'timeIntegration leapfrog;'.
+// system/sphSchemes, the total-Lagrangian solid (solid/TotalLagrangianScene.hpp), which is
+// stepped by kick-drift-kick: 'timeIntegration leapfrog;'.
 // The updated-Lagrangian scene always integrates with the predictor-corrector; the word
 // leapfrog is offered for the total-Lagrangian solid only (the module refuses it otherwise).
 #pragma once

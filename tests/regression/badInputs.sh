@@ -267,7 +267,8 @@ ARGS=-restart check solidCheckpointToFluid damBreak "$K" "written by ringCollisi
 ARGS="-restartFrom rings.h5" check solidCheckpointToOtherSolid oscillatingPlate "rings.h5" "written by ringCollisionSPH, not by oscillatingPlateSPH" "cp \$(ls $ck/ringCollision/checkpoints/checkpoint_*.h5 | tail -1) rings.h5"
 
 # The solid's formulation (issue 16): the total-Lagrangian solid is the plate's only; it has no
-# contact between bodies, so ringCollisionSPH does not offer it; what it does not honour is refused.
+# contact between bodies, so ringCollisionSPH does not offer it; the terms it has no use for are
+# refused (its run honours the controlDict as the updated-Lagrangian one does).
 TL=$tutorials/../validation/oscillatingPlate/totalLagrangian/system/sphSchemes
 check ringTotalLagrangian ringCollision $S "no contact between bodies" "echo 'solidFormulation totalLagrangian;' >> $S"
 check plateFormulationUnknown oscillatingPlate $S "solidFormulation" "echo 'solidFormulation eulerian;' >> $S"
@@ -275,9 +276,8 @@ check plateLeapfrogUpdatedLagrangian oscillatingPlate $S "leapfrog steps the tot
 check plateTotalLagrangianPredictorCorrector oscillatingPlate $S "use 'timeIntegration leapfrog;'" "cp $TL $S && sed -i 's/^timeIntegration .*/timeIntegration predictorCorrector;/' $S"
 check plateTotalLagrangianArtificialStress oscillatingPlate $S "artificialStress.*no tensile instability" "cp $TL $S && echo 'artificialStress { xi 0.3; n 4; }' >> $S"
 check plateTotalLagrangianXsph oscillatingPlate $S "xsph is a term of the updated-Lagrangian solid" "cp $TL $S && echo 'xsph 0.5;' >> $S"
-check plateTotalLagrangianFunctions oscillatingPlate $D "functions is not available with solidFormulation totalLagrangian" "cp $TL $S && echo 'functions { }' >> $D"
-check plateTotalLagrangianDeltaT oscillatingPlate $D "takes every step from the stability limits" "cp $TL $S && echo 'deltaT 1e-6;' >> $D"
-check plateTotalLagrangianCheckpoints oscillatingPlate $D "checkpointInterval is not available" "cp $TL $S && echo 'checkpointInterval 0.01;' >> $D"
+check plateTotalLagrangianVelocityGradient oscillatingPlate $S "velocityGradient is a term of the updated-Lagrangian solid" "cp $TL $S && echo 'velocityGradient kernelCorrected;' >> $S"
+check plateTotalLagrangianReorder oscillatingPlate $S "never re-sorts" "cp $TL $S && echo 'reorderInterval 100;' >> $S"
 
 # Command-line errors.
 out=$("$bin/couetteSPH" -case "$work/doesNotExist" 2>&1); code=$?

@@ -35,7 +35,9 @@ prepare()  # DIR: a copy of the tutorial, named 'case' in both runs (file names 
         echo "checkpointInterval $half;" >> system/controlDict
     fi
     eval "$edit" || exit 1
-    if grep -q '^reorderInterval' system/sphSchemes; then sph_set system/sphSchemes reorderInterval 7
+    # (the total-Lagrangian solid keeps its reference neighbours: it never re-sorts)
+    if grep -q '^solidFormulation *totalLagrangian' system/sphSchemes; then :
+    elif grep -q '^reorderInterval' system/sphSchemes; then sph_set system/sphSchemes reorderInterval 7
     else echo "reorderInterval 7;" >> system/sphSchemes; fi
     cd - > /dev/null || exit 1
 }

@@ -20,23 +20,26 @@
 //                   ended earlier (short endTime, 'stopAt writeNow') notes it.
 // system/sphSchemes chooses the solid's formulation:
 //   solidFormulation updatedLagrangian;  // (the default) the seed's solid, SolidScene<Model>
-//   solidFormulation totalLagrangian;    // TotalLagrangianPlate: reference-configuration
-//                                        // kernel-corrected SPH, St Venant-Kirchhoff, no
-//                                        // artificial stress; 'timeIntegration leapfrog;'
-// With totalLagrangian the summary adds viscousWork (the artificial viscosity's work over the
-// run, over E0, <= 0) and energyRise (the largest rise of the total energy above its lowest
-// value so far, over E0: 0 for an energy that never rises).
+//   solidFormulation totalLagrangian;    // solid/TotalLagrangianScene: reference-configuration
+//                                        // kernel-corrected SPH, St Venant-Kirchhoff (plane
+//                                        // strain), no artificial stress; 'timeIntegration
+//                                        // leapfrog;' (solid/TotalLagrangianCase.hpp)
+// Both run through setups::runSolidScene: function objects, checkpoints and restarts, stopAt,
+// signals, the blow-up guard. With totalLagrangian the summary adds viscousWork (the artificial
+// viscosity's work over the run, over E0, <= 0) and energyRise (the largest rise of the total
+// energy above its lowest value so far, over E0: 0 for an energy that never rises).
 #pragma once
 
 #include "modules/oscillatingPlate/OscillatingPlateParameters.hpp"
 #include "modules/oscillatingPlate/PlateTipMonitor.hpp"
-#include "modules/oscillatingPlate/TotalLagrangianPlate.hpp"
 #include "sph/io/ArgList.hpp"
 #include "sph/io/CaseFiles.hpp"
 #include "sph/io/VtpWriter.hpp"
 #include "sph/scene/SolidScene.hpp"
 #include "sph/setups/SceneSetUp.hpp"
 #include "sph/setups/SolidRunSettings.hpp"
+#include "sph/solid/TotalLagrangianCase.hpp"
+#include "sph/solid/TotalLagrangianScene.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -61,19 +64,13 @@ public:
         plate_ = OscillatingPlateParameters::read(files.dict("constant/plateProperties"), h_);
         dx_ = plate_.dx;
         const auto& schemes = files.dict("system/sphSchemes");
-        totalLagrangian_ = schemes.found("solidFormulation") &&
-                           schemes.getWord("solidFormulation", {"updatedLagrangian",
-                                                                "totalLagrangian"}) ==
-                               "totalLagrangian";
-        if (totalLagrangian_) TotalLagrangianPlate::checkCase(files, settings_.control);
+        totalLagrangian_ = solid::totalLagrangianChosen(schemes);
+        if (totalLagrangian_) solid::checkTotalLagrangianSchemes(schemes);
         else if (schemes.get<std::string>("timeIntegration") == "leapfrog")
             schemes.fatal("timeIntegration", "leapfrog steps the total-Lagrangian solid "
                                              "(solidFormulation totalLagrangian); the "
                                              "updated-Lagrangian solid integrates its stress with "
                                              "predictorCorrector");
-        if (totalLagrangian_ && settings_.start)
-            throw FatalError("solidFormulation totalLagrangian cannot continue from a "
-                             "checkpoint: start from t = 0");
     }
 
     void setUp()
@@ -87,7 +84,8 @@ public:
         if (totalLagrangian_)
         {
             const auto& av = terms.template get<terms::ArtificialViscosity>();
-            tl_.emplace(std::move(particles), kernel, mat, av.zeta1(), av.zeta2());
+            tl_.emplace(std::move(particles), std::move(body), plate_.domain(), kernel, mat,
+                        av.zeta1(), av.zeta2());
             std::printf("Solid   : total-Lagrangian (reference neighbours and kernel-corrected "
                         "gradient, St Venant-Kirchhoff), %zu pairs; artificial viscosity zeta1 "
                         "%g zeta2 %g; kick-drift-kick\n",
@@ -124,41 +122,8 @@ public:
 
     void run()
     {
-        if (tl_)
-        {
-            const int columns = plate_.nx + plate_.nClamp;
-            tl_->run(files_, settings_.control, limits_, settings_.densityBand,
-                     [&](int id) { return id % columns == columns - 1; },
-                     [&](Real t, long step, Real E, const Vec<3>& s) { record(t, step, E, s); },
-                     [&] { return periodMeasured(); });
-            return;
-        }
-        // The tip, measured once a step for the period and for the plateTip files.
-        long tipStep = -1;
-        Vec<3> tipNow = Vec<3>::Zero();
-        const auto tipAt = [&](long step) {
-            if (step != tipStep) tipNow = tip();
-            tipStep = step;
-            return tipNow;
-        };
-        using Scene = SolidScene<Model>;
-        const auto addMonitors = [&](functionObjects::FunctionObjectTableOf<Scene>& table) {
-            table.add("plateTip", PlateTipMonitor::keys(),
-                      [&](const functionObjects::FunctionObjectContext& c,
-                          const functionObjects::SceneViewOf<Scene>&) {
-                          return std::make_unique<PlateTipMonitor>(c, tipAt);
-                      });
-            table.addDefault("plateTip", "plateTip");
-        };
-        auto monitor = [&](Real t, long step, const functionObjects::SolidEnergy& e) {
-            record(t, step, e.total(), tipAt(step));
-        };
-        setups::runSolidScene<Model>(
-            *scene_, settings_, files_, limits_, "body", monitor,
-            [&] { return periodMeasured(); },
-            [&] { return io::StateMap{{"plateMonitor", io::packScalars(running())}}; },
-            [&](const io::CheckpointState& c) { c.unpackScalars("plateMonitor", running()); },
-            addMonitors);
+        if (tl_) runScene<solid::TotalLagrangianModel>(*tl_);
+        else runScene<Model>(*scene_);
     }
 
     void postProcess()
@@ -178,7 +143,7 @@ public:
         std::string summary = text;
         if (tl_)
         {
-            const Real work = tl_->viscousWork() / E0_, rise = largestRise_ / E0_;
+            const Real work = viscousWork_ / E0_, rise = largestRise_ / E0_;
             std::printf("    viscousWork      %.6g\n    energyRise       %.6g\n", work, rise);
             std::snprintf(text, sizeof text, "viscousWork,%.9g\nenergyRise,%.9g\n", work, rise);
             summary += text;
@@ -198,6 +163,38 @@ public:
     }
 
 private:
+    // The run tail (setups::runSolidScene) with the plate's monitors, for either formulation.
+    template <class RunModel, class Scene>
+    void runScene(Scene& scene)
+    {
+        // The tip, measured once a step for the period and for the plateTip files.
+        long tipStep = -1;
+        Vec<3> tipNow = Vec<3>::Zero();
+        const auto tipAt = [&](long step) {
+            if (step != tipStep) tipNow = tip(scene.particles());
+            tipStep = step;
+            return tipNow;
+        };
+        const auto addMonitors = [&](functionObjects::FunctionObjectTableOf<Scene>& table) {
+            table.add("plateTip", PlateTipMonitor::keys(),
+                      [&](const functionObjects::FunctionObjectContext& c,
+                          const functionObjects::SceneViewOf<Scene>&) {
+                          return std::make_unique<PlateTipMonitor>(c, tipAt);
+                      });
+            table.addDefault("plateTip", "plateTip");
+        };
+        auto monitor = [&](Real t, long step, const functionObjects::SolidEnergy& e) {
+            record(t, step, e.total(), tipAt(step));
+            viscousWork_ = -e.viscousWork;
+        };
+        setups::runSolidScene<RunModel>(
+            scene, settings_, files_, limits_, "body", monitor,
+            [&] { return periodMeasured(); },
+            [&] { return io::StateMap{{"plateMonitor", io::packScalars(running())}}; },
+            [&](const io::CheckpointState& c) { c.unpackScalars("plateMonitor", running()); },
+            addMonitors);
+    }
+
     // One step's figures (and the initial state's at step 0): the energies and the tip's
     // crossings of y = 0: the first downward one is at T/2, the following upward one at T.
     void record(Real t, long step, Real energy, const Vec<3>& s)
@@ -227,9 +224,8 @@ private:
     }
 
     // The tip: mean position y, velocity v_y and position x of the last column's particles.
-    Vec<3> tip() const
+    Vec<3> tip(const ParticleSet<2>& ps) const
     {
-        const auto& ps = scene_->particles();
         Real y = 0, vy = 0, x = 0;
         int count = 0;
         for (std::size_t i = 0; i < ps.realCount(); ++i)
@@ -243,10 +239,13 @@ private:
         return Vec<3>(y / count, vy / count, x / count);
     }
 
-    // The crossings found so far and the running figures go into every checkpoint.
+    // The crossings found so far and the running figures go into every checkpoint (the
+    // total-Lagrangian run's also its energy extremes).
     std::vector<Real*> running()
     {
-        return {&lastT_, &lastY_, &tHalf_, &tFull_, &amplitude_, &E0_, &Eend_};
+        std::vector<Real*> r{&lastT_, &lastY_, &tHalf_, &tFull_, &amplitude_, &E0_, &Eend_};
+        if (tl_) r.insert(r.end(), {&Emin_, &largestRise_});
+        return r;
     }
 
     io::CaseFiles& files_;
@@ -256,12 +255,13 @@ private:
     Real periodTheory_ = 0;  // thin-plate theory's period 2 pi / omega
     bool totalLagrangian_ = false;
     std::optional<SolidScene<Model>> scene_;
-    std::optional<TotalLagrangianPlate> tl_;
+    std::optional<solid::TotalLagrangianScene<typename Model::Kernel>> tl_;
     TimeStepLimits limits_;
 
     Real lastT_ = 0, lastY_ = 0, tHalf_ = -1, tFull_ = -1, amplitude_ = 0, E0_ = 0, Eend_ = 0;
     // the lowest total energy so far and the largest rise above it (total-Lagrangian summary)
     Real Emin_ = 0, largestRise_ = 0;
+    Real viscousWork_ = 0;  // the artificial viscosity's work so far (<= 0)
 };
 
 } // namespace sph::modules

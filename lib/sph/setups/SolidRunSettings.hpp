@@ -18,6 +18,7 @@
 #include <memory>
 #include <string>
 #include <type_traits>
+#include <utility>
 
 namespace sph::setups
 {
@@ -100,6 +101,17 @@ std::vector<io::PointArray> solidArrays(const Scene& scene, const std::string& b
     else return {xx, yy, xy, zz, vm, body};
 }
 
+namespace detail
+{
+// A scene that sums its own energy balance (energies(): the total-Lagrangian solid's strain
+// energy and exact viscous work) instead of the updated-Lagrangian one of SolidEnergyOf::of.
+template <class Scene, class = void>
+struct HasOwnEnergies : std::false_type {};
+template <class Scene>
+struct HasOwnEnergies<Scene, std::void_t<decltype(std::declval<const Scene&>().energies())>>
+    : std::true_type {};
+} // namespace detail
+
 // Run a built solid scene to endTime (or until 'stop' answers a reason): .vtp/.pvd output with
 // the stress arrays, the function objects of system/controlDict's 'functions' (the energy
 // monitor solidEnergy, on by default, probes, fieldMinMax: functionObjects/
@@ -121,7 +133,9 @@ void runSolidScene(Scene& scene, const SolidRunSettings& settings, io::CaseFiles
                    const std::function<void(const io::CheckpointState&)>& restoreState = {},
                    const functionObjects::AddFunctionObjects<Scene>& addFunctionObjects = {})
 {
-    // The energies of the current step, summed once for the solidEnergy file and extraMonitor.
+    // The energies of the current step, summed once for the solidEnergy file and extraMonitor
+    // (the scene's own, or the updated-Lagrangian balance with the sampled viscous work).
+    constexpr bool ownEnergies = detail::HasOwnEnergies<Scene>::value;
     const Real shearModulus = settings.material.shearModulus();
     long step = 0, energyStep = -1;
     functionObjects::SolidEnergyOf<Scene::Dim> energy;
@@ -130,8 +144,12 @@ void runSolidScene(Scene& scene, const SolidRunSettings& settings, io::CaseFiles
     const auto energies = [&]() {
         if (energyStep != step)
         {
-            energy = functionObjects::SolidEnergyOf<Scene::Dim>::of(scene, shearModulus);
-            viscousWork.fill(energy);
+            if constexpr (ownEnergies) energy = scene.energies();
+            else
+            {
+                energy = functionObjects::SolidEnergyOf<Scene::Dim>::of(scene, shearModulus);
+                viscousWork.fill(energy);
+            }
         }
         energyStep = step;
         return energy;
@@ -162,7 +180,7 @@ void runSolidScene(Scene& scene, const SolidRunSettings& settings, io::CaseFiles
     if (settings.start) loop.resumeFrom(*settings.start);
     else
     {
-        viscousWork.start(scene);
+        if constexpr (!ownEnergies) viscousWork.start(scene);
         // The monitor files of a restarted run hold the initial rows already.
         functions.start({0.0, 0, 0.0});
         if (extraMonitor) extraMonitor(0.0, 0, energies());
@@ -170,7 +188,7 @@ void runSolidScene(Scene& scene, const SolidRunSettings& settings, io::CaseFiles
     loop.extraArrays = [&]() { return solidArrays(scene, bodyName); };
     loop.afterStep = [&](Real t, long s, Real dt) {
         step = s;
-        viscousWork.afterStep(scene, dt);
+        if constexpr (!ownEnergies) viscousWork.afterStep(scene, dt);
         functions.execute({t, s, dt});
         if (extraMonitor) extraMonitor(t, s, energies());
         if (s % settings.reorderInterval == 0) scene.sortByCell();
@@ -182,13 +200,13 @@ void runSolidScene(Scene& scene, const SolidRunSettings& settings, io::CaseFiles
     if (stop) loop.stopRequested = stop;
     loop.saveState = [&] {
         auto state = scene.saveState();
-        state["viscousWork"] = viscousWork.state();
+        if constexpr (!ownEnergies) state["viscousWork"] = viscousWork.state();
         if (saveState) state.merge(saveState());
         return state;
     };
     loop.restoreState = [&](const io::CheckpointState& c) {
         scene.restoreState(c);
-        viscousWork.restore(c.get("viscousWork", 4));
+        if constexpr (!ownEnergies) viscousWork.restore(c.get("viscousWork", 4));
         if (restoreState) restoreState(c);
     };
     loop.run();

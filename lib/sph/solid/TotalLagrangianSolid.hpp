@@ -21,6 +21,7 @@
 #pragma once
 
 #include "sph/core/FatalError.hpp"
+#include "sph/core/MemoryUse.hpp"
 #include "sph/core/Types.hpp"
 
 #include <Eigen/LU>
@@ -82,6 +83,30 @@ public:
     // The stress state from the current positions (F, P) and the accelerations for velocities vel.
     void update(const std::vector<V>& vel)
     {
+        updateStress();
+        updateAccelerations(vel);
+    }
+
+    // The state of a checkpoint: positions, velocities and the accelerations of the step that
+    // reached them (the viscous part was evaluated with the half-step velocity, so it is not
+    // recomputed from v); F and P follow from the positions, so the run continues bit-identically.
+    void restore(std::vector<V> x, std::vector<V> v, std::vector<V> a, std::vector<V> aVisc)
+    {
+        const std::size_t n = X_.size();
+        if (x.size() != n || v.size() != n || a.size() != n || aVisc.size() != n)
+            throw FatalError("TotalLagrangianSolid: the state to restore has " +
+                             std::to_string(x.size()) + " particles, the solid " +
+                             std::to_string(n));
+        x_ = std::move(x);
+        v_ = std::move(v);
+        a_ = std::move(a);
+        aVisc_ = std::move(aVisc);
+        updateStress();
+    }
+
+    // F and P B0^T of every particle from the current positions.
+    void updateStress()
+    {
         const std::size_t n = x_.size();
         // Each particle writes only its own F, P and a: any thread count gives the same bits.
 #pragma omp parallel for schedule(static)
@@ -93,6 +118,12 @@ public:
             F_[i] = F * B0_[i];
             P_[i] = F_[i] * secondPiola(F_[i]) * B0_[i].transpose();  // P B0^T, for the force
         }
+    }
+
+    // The accelerations (elastic and viscous) for velocities vel at the current stress state.
+    void updateAccelerations(const std::vector<V>& vel)
+    {
+        const std::size_t n = x_.size();
         const bool viscous = p_.zeta1 > 0 || p_.zeta2 > 0;
         const Real h = kernel_.h(), eta2 = 0.01 * h * h;
 #pragma omp parallel for schedule(static)
@@ -182,11 +213,31 @@ public:
     const std::vector<V>& positions() const { return x_; }
     const std::vector<V>& velocities() const { return v_; }
     const std::vector<V>& accelerations() const { return a_; }
+    const std::vector<V>& viscousAccelerations() const { return aVisc_; }
     const std::vector<V>& referencePositions() const { return X_; }
     const T& deformationGradient(std::size_t i) const { return F_[i]; }
     Real volume(std::size_t i) const { return V0_[i]; }
     bool moves(std::size_t i) const { return moves_[i] != 0; }
     std::size_t pairCount() const { return nbr_.size(); }
+    const Kernel& kernel() const { return kernel_; }
+
+    // The bytes of its fields, for the log's memory line.
+    MemoryGroup memoryUse() const
+    {
+        MemoryGroup g{"totalLagrangian", {}};
+        g.add("X", X_);
+        g.add("x", x_);
+        g.add("v", v_);
+        g.add("a", a_);
+        g.add("aVisc", aVisc_);
+        g.add("V0", V0_);
+        g.add("neighbours", nbr_);
+        g.add("gradW0", gradW0_);
+        g.add("B0", B0_);
+        g.add("F", F_);
+        g.add("PB0T", P_);
+        return g;
+    }
 
 private:
     static T greenLagrange(const T& F) { return 0.5 * (F.transpose() * F - T::Identity()); }

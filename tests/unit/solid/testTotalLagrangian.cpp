@@ -162,3 +162,32 @@ BOOST_AUTO_TEST_CASE(energyIsConservedWithoutViscosityAndOnlyFallsWithIt)
         BOOST_CHECK_LT(worst, 1e-3);            // E(t) = E0 + viscous work, to the time error
     }
 }
+
+// A checkpoint's state (positions, velocities, the step's accelerations: their viscous part used
+// the half-step velocity) restored into a fresh solid continues bit-identically; recomputing the
+// accelerations from the full-step velocity instead (refresh()) does not, which is why the
+// checkpoint holds them.
+BOOST_AUTO_TEST_CASE(restoredStateContinuesBitIdentically)
+{
+    Solid a = cloud(8, 0.2, 1.0);
+    deform(a, 0.05, 1);
+    a.refresh();
+    for (int k = 0; k < 20; ++k) a.step(2e-5);
+    Solid b = cloud(8, 0.2, 1.0), c = cloud(8, 0.2, 1.0);
+    b.restore(a.positions(), a.velocities(), a.accelerations(), a.viscousAccelerations());
+    c.positions() = a.positions();
+    c.velocities() = a.velocities();
+    c.refresh();
+    Real powerA = 0, powerB = 0, powerC = 0;
+    for (int k = 0; k < 20; ++k)
+    {
+        powerA += a.step(2e-5);
+        powerB += b.step(2e-5);
+        powerC += c.step(2e-5);
+    }
+    BOOST_CHECK(a.positions() == b.positions());
+    BOOST_CHECK(a.velocities() == b.velocities());
+    BOOST_CHECK_EQUAL(powerA, powerB);
+    BOOST_CHECK(a.velocities() != c.velocities());
+    BOOST_CHECK_NE(powerA, powerC);
+}
