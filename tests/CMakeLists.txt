@@ -171,6 +171,14 @@ foreach(tutorial IN LISTS SPH_SCENES)
     set_tests_properties(restartExact_${tutorial} PROPERTIES LABELS regression)
 endforeach()
 
+# The plate with the seed's updated-Lagrangian solid (the tutorial's is total-Lagrangian): the
+# same restart, its stress re-sorted with the particles every 7 steps.
+add_test(NAME restartExact_oscillatingPlateUpdatedLagrangian
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/regression/restartExact.sh ${CMAKE_BINARY_DIR}/bin
+                 ${PROJECT_SOURCE_DIR}/tutorials/oscillatingPlate ${SPH_TEST_WORK}/restartUL 0.1 restartFrom
+                 "cp ${PROJECT_SOURCE_DIR}/validation/oscillatingPlate/updatedLagrangian/system/sphSchemes system/sphSchemes && sph_set constant/plateProperties dx 0.005 && sph_set constant/plateProperties length 0.1")
+set_tests_properties(restartExact_oscillatingPlateUpdatedLagrangian PROPERTIES LABELS regression)
+
 # The leapfrog keeps the rates of its last evaluation between steps: they go into the
 # checkpoint and move with the particles when they are re-sorted (every 7 steps here).
 add_test(NAME restartExact_damBreakLeapfrog

@@ -269,15 +269,16 @@ ARGS="-restartFrom rings.h5" check solidCheckpointToOtherSolid oscillatingPlate 
 # The solid's formulation (issue 16): the total-Lagrangian solid is the plate's only; it has no
 # contact between bodies, so ringCollisionSPH does not offer it; the terms it has no use for are
 # refused (its run honours the controlDict as the updated-Lagrangian one does).
-TL=$tutorials/../validation/oscillatingPlate/totalLagrangian/system/sphSchemes
+# The tutorial's schemes are the total-Lagrangian solid's; UL is the seed's updated-Lagrangian one.
+UL=$tutorials/../validation/oscillatingPlate/updatedLagrangian/system/sphSchemes
 check ringTotalLagrangian ringCollision $S "no contact between bodies" "echo 'solidFormulation totalLagrangian;' >> $S"
 check plateFormulationUnknown oscillatingPlate $S "solidFormulation" "echo 'solidFormulation eulerian;' >> $S"
-check plateLeapfrogUpdatedLagrangian oscillatingPlate $S "leapfrog steps the total-Lagrangian solid" "sed -i 's/^timeIntegration .*/timeIntegration leapfrog;/' $S"
-check plateTotalLagrangianPredictorCorrector oscillatingPlate $S "use 'timeIntegration leapfrog;'" "cp $TL $S && sed -i 's/^timeIntegration .*/timeIntegration predictorCorrector;/' $S"
-check plateTotalLagrangianArtificialStress oscillatingPlate $S "artificialStress.*no tensile instability" "cp $TL $S && echo 'artificialStress { xi 0.3; n 4; }' >> $S"
-check plateTotalLagrangianXsph oscillatingPlate $S "xsph is a term of the updated-Lagrangian solid" "cp $TL $S && echo 'xsph 0.5;' >> $S"
-check plateTotalLagrangianVelocityGradient oscillatingPlate $S "velocityGradient is a term of the updated-Lagrangian solid" "cp $TL $S && echo 'velocityGradient kernelCorrected;' >> $S"
-check plateTotalLagrangianReorder oscillatingPlate $S "never re-sorts" "cp $TL $S && echo 'reorderInterval 100;' >> $S"
+check plateLeapfrogUpdatedLagrangian oscillatingPlate $S "leapfrog steps the total-Lagrangian solid" "cp $UL $S && sed -i 's/^timeIntegration .*/timeIntegration leapfrog;/' $S"
+check plateTotalLagrangianPredictorCorrector oscillatingPlate $S "use 'timeIntegration leapfrog;'" "sed -i 's/^timeIntegration .*/timeIntegration predictorCorrector;/' $S"
+check plateTotalLagrangianArtificialStress oscillatingPlate $S "artificialStress.*no tensile instability" "echo 'artificialStress { xi 0.3; n 4; }' >> $S"
+check plateTotalLagrangianXsph oscillatingPlate $S "xsph is a term of the updated-Lagrangian solid" "echo 'xsph 0.5;' >> $S"
+check plateTotalLagrangianVelocityGradient oscillatingPlate $S "velocityGradient is a term of the updated-Lagrangian solid" "echo 'velocityGradient kernelCorrected;' >> $S"
+check plateTotalLagrangianReorder oscillatingPlate $S "never re-sorts" "echo 'reorderInterval 100;' >> $S"
 
 # Command-line errors.
 out=$("$bin/couetteSPH" -case "$work/doesNotExist" 2>&1); code=$?
