@@ -4,7 +4,8 @@
 # wrong: a fluid or a wall region, a clamp without fixedParticles and fixedParticles without a
 # clamp, walls solidSPH is not compiled with, every region fixed, an initial speed at c0, a
 # vector of the other dimension, a term it is not compiled with, a misspelt or impossible
-# material entry, a 2D shape in 3D, 'lattice concentric' on a sphere, -parallel.
+# material entry, a 2D shape in 3D, 'lattice concentric' on a sphere, modeShape misused,
+# -parallel.
 # Usage: badInputs.sh BIN_DIR TUTORIALS_DIR WORK_DIR
 set -u
 here=$(cd "$(dirname "$0")" && pwd)
@@ -48,6 +49,19 @@ check concentricSphere "$T" solidSPH "" "geometryDict\", line 26, key 'lattice'"
       "fills an annulus" "sed -i '26s/^/lattice concentric; /' $G"
 check concentricOddWidth "$R" solidSPH "" "geometryDict\", line 27, key 'outerRadius'" \
       "whole number of dx" "sed -i '27s/outerRadius 0.04;/outerRadius 0.0405;/' $G"
+# geometryDict's modeShape (a region's start in the first bending mode of a clamped beam)
+check modeShapeWithVelocity "$R" solidSPH "" "geometryDict\", line 30, key 'modeShape'" \
+      "either velocity or modeShape" \
+      "sed -i '29a modeShape { clampAt 0; length 0.1; tipVelocity (0 1); }' $G"
+check modeShapeConcentric "$R" solidSPH "" "geometryDict\", line 28, key 'lattice'" \
+      "takes no fixedPart or modeShape" \
+      "sed -i '29s/velocity.*/modeShape { clampAt -0.1; length 0.2; tipVelocity (0 1); }/' $G"
+check modeShapeAxial "$R" solidSPH "" "geometryDict\", line 29, key 'tipVelocity'" \
+      "x component must be 0" \
+      "sed -i '28s/.*//; 29s/velocity.*/modeShape { clampAt -0.1; length 0.2; tipVelocity (1 0); }/' $G"
+check modeShapeOutsideBeam "$R" solidSPH "" "geometryDict\", line 29, key 'clampAt'" \
+      "lies outside the beam" \
+      "sed -i '28s/.*//; 29s/velocity.*/modeShape { clampAt 0; length 0.01; tipVelocity (0 1); }/' $G"
 check parallel "$T" solidSPH "-parallel" "-parallel" "unknown option|-parallel" true
 echo "$pass passed, $fail failed"
 [ $fail -eq 0 ]

@@ -20,6 +20,7 @@
 #pragma once
 
 #include "sph/core/Format.hpp"
+#include "sph/geometry/CantileverMode.hpp"
 #include "sph/io/Dictionary.hpp"
 #include "sph/neighbour/Domain.hpp"
 #include "sph/particles/ParticleSet.hpp"
@@ -33,7 +34,7 @@ namespace sph::modules
 
 struct OscillatingPlateParameters
 {
-    static constexpr Real kL = 1.875;  // first clamped-free bending mode (1.8751...)
+    static constexpr Real kL = geometry::cantileverKL;  // first clamped-free bending mode
     Real length = 0, thickness = 0, clampLength = 0, dx = 0, Vf = 0;
     int nx = 0, ny = 0, nClamp = 0;
 
@@ -69,11 +70,7 @@ struct OscillatingPlateParameters
     // Initial transverse velocity of the first mode at x (0 <= x <= L).
     Real modeVelocity(Real x, Real c0) const
     {
-        const Real K = k(), a = kL;
-        const Real M = std::sin(a) + std::sinh(a), N = std::cos(a) + std::cosh(a);
-        const Real Q = 2.0 * (std::cos(a) * std::sinh(a) - std::sin(a) * std::cosh(a));
-        return Vf * c0 *
-               (M * (std::cos(K * x) - std::cosh(K * x)) - N * (std::sin(K * x) - std::sinh(K * x))) / Q;
+        return geometry::cantileverModeVelocity(Vf * c0, x, length);
     }
 
     // Thin-plate (plane-strain) angular frequency of the first mode.
@@ -90,7 +87,8 @@ struct OscillatingPlateParameters
         const Real m = rho0 * dx * dx;
         for (int j = 0; j < ny; ++j)
         {
-            const Real y = (j + 0.5) * dx - 0.5 * thickness;
+            // the lattice of geometryDict (origin 0): cell centres (n + 1/2) dx when ny is even
+            const Real y = (j + 0.5 - 0.5 * ny) * dx;
             for (int i = -nClamp; i < nx; ++i)
             {
                 const Real x = (i + 0.5) * dx;

@@ -26,6 +26,10 @@
 //   contactStart, contactEnd    first and last sampled time two bodies interact (gap < 2h; -1:
 //                               never)
 //   finalUxB ... (UyB, UzB)     each body's centre-of-mass velocity at the end
+// system/sphSchemes' 'solidFormulation totalLagrangian;' runs the total-Lagrangian solid
+// (solid/TotalLagrangianScene.hpp; entries: solid/TotalLagrangianCase.hpp) instead of the seed's
+// updated-Lagrangian one: in 2D, for a single free body (with any 'fixed' clamp regions or
+// fixedPart): it has no contact between bodies, so two or more free bodies are refused.
 // SolidInDimension<ModelOf> holds Solid<ModelOf<2>> or Solid<ModelOf<3>> with the case's walls,
 // as the geometryDict's 'dimensions' and sphSchemes' 'wallModel' ask: one binary runs all four.
 #pragma once
@@ -41,6 +45,8 @@
 #include "sph/scene/SolidScene.hpp"
 #include "sph/setups/SceneSetUp.hpp"
 #include "sph/setups/SolidRunSettings.hpp"
+#include "sph/solid/TotalLagrangianCase.hpp"
+#include "sph/solid/TotalLagrangianScene.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -67,6 +73,7 @@ public:
           settings_(setups::SolidRunSettings::read<Model>(files, program, &args))
     {
         checkRegions();
+        checkFormulation();
         dx_ = geometry_.dx();
         h_ = settings_.hOverDx * dx_;
     }
@@ -95,6 +102,11 @@ public:
             momentumScale_ += particles.m[i] * particles.v[i].norm();
         }
         const typename Model::Kernel kernel(h_);
+        if (totalLagrangian_)
+        {
+            setUpTotalLagrangian(std::move(particles), generated, kernel);
+            return;
+        }
         scene_.emplace(std::move(particles), generated.region, boundingBox(generated.x), kernel,
                        mat.eos(), Model::Terms::fromCase(settings_.termContext(dx_, kernel)),
                        typename Model::Boundary());
@@ -119,12 +131,18 @@ public:
     void run()
     {
         if (dryRun_) return;
-        auto& scene = *scene_;
+        if (tl_) runScene<solid::TotalLagrangianModel>(*tl_);
+        else runScene<Model>(*scene_);
+    }
+
+    // The run tail (setups::runSolidScene) with the bodies' monitors, for either formulation.
+    template <class RunModel, class Scene>
+    void runScene(Scene& scene)
+    {
         sampler_.emplace(scene.particles(), scene.body(), nBodies_, 1.5 * dx_, contact_);
         maxClusters_.assign(nBodies_, 0);
         minLargest_.assign(nBodies_, 1);
         BodyFiles<Dim> bodyFiles("solidBodies", *sampler_, settings_);
-        using Scene = SolidScene<Model>;
         const auto addMonitors = [&](functionObjects::FunctionObjectTableOf<Scene>& table) {
             bodyFiles.addTo(table);
         };
@@ -148,7 +166,7 @@ public:
                 contactEnd_ = t;
             }
         };
-        setups::runSolidScene<Model>(
+        setups::runSolidScene<RunModel>(
             scene, settings_, files_, limits_, "body", monitor, {},
             [&] {
                 io::StateMap state{{"solidMonitor", io::packScalars(running())}};
@@ -210,6 +228,65 @@ public:
     }
 
 private:
+    // 'solidFormulation totalLagrangian;': its sphSchemes entries, 2D, one free body.
+    void checkFormulation()
+    {
+        const io::Dictionary& schemes = *settings_.schemes;
+        totalLagrangian_ = solid::totalLagrangianChosen(schemes);
+        if (!totalLagrangian_)
+        {
+            if (schemes.get<std::string>("timeIntegration") == "leapfrog")
+                schemes.fatal("timeIntegration", "leapfrog steps the total-Lagrangian solid "
+                                                 "(solidFormulation totalLagrangian); the "
+                                                 "updated-Lagrangian solid integrates its stress "
+                                                 "with predictorCorrector");
+            return;
+        }
+        solid::checkTotalLagrangianSchemes(schemes);
+        if (Dim != 2)
+            schemes.fatal("solidFormulation", "the total-Lagrangian solid runs in 2D only so "
+                                              "far (constant/geometryDict is 3D)");
+        const io::Dictionary& regions = geometry_.dict().subDict("regions");
+        std::vector<std::string> free;
+        for (const auto& name : regions.keys())
+        {
+            const io::Dictionary& region = regions.subDict(name);
+            if (!(region.found("fixed") && region.get<bool>("fixed"))) free.push_back(name);
+        }
+        if (free.size() > 1)
+            schemes.fatal("solidFormulation",
+                          "the total-Lagrangian solid has no contact between bodies, and "
+                          "constant/geometryDict has " + std::to_string(free.size()) +
+                              " free bodies ('" + free[0] + "', '" + free[1] + "'" +
+                              (free.size() > 2 ? ", ..." : "") + "): use 'solidFormulation "
+                              "updatedLagrangian;' (the default), or one free body (clamps: "
+                              "'fixed yes;' regions or a fixedPart)");
+    }
+
+    void setUpTotalLagrangian(ParticleSet<Dim> particles,
+                              const geometry::GeneratedParticles<Dim>& generated,
+                              const typename Model::Kernel& kernel)
+    {
+        const auto& mat = settings_.material;
+        auto terms = Model::Terms::fromCase(settings_.termContext(dx_, kernel));
+        limits_ = settings_.limits(h_, terms);
+        contact_ = kernel.support();
+        const auto& av = terms.template get<terms::ArtificialViscosity>();
+        tl_.emplace(std::move(particles), generated.region, boundingBox(generated.x), kernel, mat,
+                    av.zeta1(), av.zeta2());
+        std::printf("Solid   : total-Lagrangian (reference neighbours and kernel-corrected "
+                    "gradient, St Venant-Kirchhoff), %zu pairs; artificial viscosity zeta1 %g "
+                    "zeta2 %g; kick-drift-kick\n",
+                    tl_->solid().pairCount(), av.zeta1(), av.zeta2());
+        std::printf("Solid   : %dD, dx %g m, h = %g dx; %zu particles in %d bodies; fastest "
+                    "initial speed %g m/s (%g c0)\n",
+                    Dim, dx_, settings_.hOverDx, tl_->particles().realCount(), nBodies_, speed_,
+                    speed_ / mat.c0());
+        std::printf("deltaT  : acoustic %g s, artificial viscosity %g s; safety factor %g\n",
+                    limits_.acoustic(speed_), limits_.artificialViscosity(speed_),
+                    settings_.control.safetyFactor);
+    }
+
     // The geometry solidSPH runs (the module's header).
     void checkRegions() const
     {
@@ -224,12 +301,23 @@ private:
                 region.fatal("type", "region '" + name + "' is a " + type + ": solidSPH runs "
                                      "solid regions only (fluids and walls: fluidSPH)");
             const bool fixed = region.found("fixed") && region.get<bool>("fixed");
-            anyFixed = anyFixed || fixed;
+            const bool clamp = fixed || region.found("fixedPart");
+            anyFixed = anyFixed || clamp;
             anyFree = anyFree || !fixed;
-            if (fixed && walls != boundary::FixedParticles<Dim>::name)
-                region.fatal("fixed", "region '" + name + "' is fixed (a clamp): system/"
+            if (clamp && walls != boundary::FixedParticles<Dim>::name)
+                region.fatal(fixed ? "fixed" : "fixedPart",
+                             "region '" + name + "' is or holds a clamp: system/"
                                       "sphSchemes must say 'wallModel fixedParticles;' (it says "
                                       "'" + walls + "')");
+            if (region.found("modeShape"))
+            {
+                const io::Dictionary& mode = region.subDict("modeShape");
+                const Vec<Dim> tip = mode.get<Vec<Dim>>("tipVelocity");
+                if (!(tip.norm() < settings_.material.c0()))
+                    mode.fatal("tipVelocity", "the tip speed " + str(tip.norm()) + " m/s of "
+                                              "region '" + name + "' must be below c0 = " +
+                                              str(settings_.material.c0()) + " m/s");
+            }
             if (!region.found("velocity")) continue;
             const Vec<Dim> v = region.get<Vec<Dim>>("velocity");
             if (!(v.norm() < settings_.material.c0()))
@@ -279,6 +367,8 @@ private:
     int nBodies_ = 0;
     std::vector<std::string> bodyNames_;
     std::optional<SolidScene<Model>> scene_;
+    bool totalLagrangian_ = false;
+    std::optional<solid::TotalLagrangianScene<typename Model::Kernel>> tl_;
     TimeStepLimits limits_;
 
     std::optional<BodySamplerOf<Dim>> sampler_;

@@ -1,6 +1,7 @@
 #include "sph/geometry/GeometryDict.hpp"
 
 #include "sph/core/Format.hpp"
+#include "sph/geometry/CantileverMode.hpp"
 #include "sph/geometry/StlSurface.hpp"
 #include "sph/io/VtpWriter.hpp"
 
@@ -190,6 +191,10 @@ struct Region
     Vec<Dim> gravity = Vec<Dim>::Zero();
     Real freeSurface = 0;
     bool fixed = false;       // a solid's clamp: ParticleType::SolidFixed
+    ShapePtr<Dim> fixedPart;  // a solid's particles inside it are its clamp (SolidFixed)
+    bool mode = false;        // 'modeShape': the first clamped-free bending mode's velocity
+    Real clampAt = 0, modeLength = 0;
+    Vec<Dim> tipVelocity = Vec<Dim>::Zero();
     bool concentric = false;  // 'lattice concentric': an annulus filled in rings (2D)
     Vec<Dim> centre = Vec<Dim>::Zero();
     Real innerRadius = 0;
@@ -205,7 +210,7 @@ Region<Dim> readRegion(const Dictionary& regions, const std::string& name, const
                                 " { type fluid; box { ... } }");
     const Dictionary& d = regions.subDict(name);
     std::vector<std::string> keys = {"type", "velocity", "layers", "staggered", "hydrostatic",
-                                     "fixed", "lattice"};
+                                     "fixed", "lattice", "fixedPart", "modeShape"};
     const auto all = allShapes();
     keys.insert(keys.end(), all.begin(), all.end());
     d.allowKeys(keys);
@@ -234,8 +239,42 @@ Region<Dim> readRegion(const Dictionary& regions, const std::string& name, const
         if (r.fixed && d.found("velocity"))
             d.fatal("velocity", "a fixed solid region is held at rest: it has no velocity");
     }
+    if (d.found("fixedPart"))
+    {
+        if (r.type != "solid") d.fatal("fixedPart", "fixedPart is a solid region's key (a clamp)");
+        if (r.fixed)
+            d.fatal("fixedPart", "the region is 'fixed yes;' as a whole: it has no fixedPart");
+        if (!d.isDict("fixedPart"))
+            d.fatal("fixedPart", "fixedPart expects a sub-dictionary holding one shape: "
+                                 "fixedPart { box { min (...); max (...); } }");
+        const Dictionary& f = d.subDict("fixedPart");
+        f.allowKeys(all);
+        r.fixedPart = readShape<Dim>(f, shapeKey(f, "fixedPart of region '" + name + "'"),
+                                     caseDir);
+    }
+    if (d.found("modeShape"))
+    {
+        if (r.type != "solid") d.fatal("modeShape", "modeShape is a solid region's key");
+        if (r.fixed) d.fatal("modeShape", "a fixed solid region is held at rest: no modeShape");
+        if (d.found("velocity"))
+            d.fatal("modeShape", "give either velocity or modeShape, not both");
+        if (!d.isDict("modeShape"))
+            d.fatal("modeShape", "modeShape expects a sub-dictionary: modeShape { clampAt 0; "
+                                 "length 0.2; tipVelocity (0 2.85); }");
+        const Dictionary& m = d.subDict("modeShape");
+        m.allowKeys({"clampAt", "length", "tipVelocity"});
+        r.mode = true;
+        r.clampAt = m.get<double>("clampAt");
+        r.modeLength = m.getPositive("length");
+        r.tipVelocity = m.get<Vec<Dim>>("tipVelocity");
+        if (r.tipVelocity[0] != 0)
+            m.fatal("tipVelocity", "the beam lies along x: its bending velocity is transverse, "
+                                   "tipVelocity's x component must be 0");
+    }
     if (d.found("lattice") && d.getWord("lattice", {"cartesian", "concentric"}) == "concentric")
     {
+        if (r.fixedPart || r.mode)
+            d.fatal("lattice", "lattice concentric takes no fixedPart or modeShape");
         if (r.type == "wall")
             d.fatal("lattice", "lattice concentric fills a fluid or solid region");
         if (!d.found("annulus"))
@@ -560,9 +599,25 @@ GeneratedParticles<Dim> GeometryDict::generate() const
                                                       " lies above the free surface (height " +
                                                       str(reg.freeSurface) + " against gravity)");
                 }
+                const bool clamp = reg.fixedPart && reg.fixedPart->signedDistance(x) < -tol;
+                Vec<Dim> v = reg.velocity;
+                if (clamp) v.setZero();
+                else if (reg.mode)
+                {
+                    const Real s = x[0] - reg.clampAt;
+                    if (s < -tol || s > reg.modeLength + tol)
+                        reg.dict->subDict("modeShape")
+                            .fatal("clampAt", "the particle at " + point<Dim>(x) + " of region '" +
+                                                  reg.name + "' lies outside the beam, x from " +
+                                                  str(reg.clampAt) + " to " +
+                                                  str(reg.clampAt + reg.modeLength) +
+                                                  " (clampAt, clampAt + length)");
+                    v = cantileverModeVelocity(reg.tipVelocity, s, reg.modeLength);
+                }
                 g.x.push_back(x);
-                g.v.push_back(reg.velocity);
-                g.type.push_back(!wall                  ? volumeType
+                g.v.push_back(v);
+                g.type.push_back(!wall                  ? (clamp ? ParticleType::SolidFixed
+                                                                 : volumeType)
                                  : wet < 0.5 * dx - tol ? ParticleType::WallInterface
                                                         : ParticleType::Wall);
                 g.volume.push_back(0);

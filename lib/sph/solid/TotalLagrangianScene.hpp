@@ -123,8 +123,9 @@ public:
             e.pMax = std::max(e.pMax, ps_.p[i]);
             e.maxVonMises = std::max(e.maxVonMises, std::sqrt(1.5 * deviatorSquared_[i]));
         }
-        e.viscousPower = -solid_.viscousPower();
-        e.viscousWork = -viscousWork_;
+        // (0 - x, not -x: +0 at rest, as the updated-Lagrangian files write it)
+        e.viscousPower = 0.0 - solid_.viscousPower();
+        e.viscousWork = 0.0 - viscousWork_;
         return e;
     }
 
