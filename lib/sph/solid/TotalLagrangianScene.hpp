@@ -23,6 +23,8 @@
 #include "sph/solid/ElasticMaterial.hpp"
 #include "sph/solid/TotalLagrangianSolid.hpp"
 
+#include <Eigen/Geometry>  // the 3D angular momentum x cross v
+
 #include <algorithm>
 #include <cmath>
 #include <string>
