@@ -27,8 +27,12 @@ add_test(NAME fluidSPH_openSidesRestart
          COMMAND ${PROJECT_SOURCE_DIR}/tests/regression/restartExact.sh ${CMAKE_BINARY_DIR}/bin
                  ${PROJECT_SOURCE_DIR}/tutorials/fluidDamBreak2D ${fluidWork}/openSidesRestart 0.12
                  restart "${CMAKE_CURRENT_SOURCE_DIR}/openTopCase.sh open")
+add_test(NAME fluidSPH_openSidesRestartXsph
+         COMMAND ${PROJECT_SOURCE_DIR}/tests/regression/restartExact.sh ${CMAKE_BINARY_DIR}/bin
+                 ${PROJECT_SOURCE_DIR}/tutorials/fluidDamBreak2D ${fluidWork}/openSidesRestartXsph
+                 0.12 restart "${CMAKE_CURRENT_SOURCE_DIR}/openTopCase.sh open xsph")
 set_tests_properties(fluidSPH_damBreakEquivalent fluidSPH_3D fluidSPH_restart3D fluidSPH_badInput
-                     fluidSPH_openSides fluidSPH_openSidesRestart
+                     fluidSPH_openSides fluidSPH_openSidesRestart fluidSPH_openSidesRestartXsph
                      PROPERTIES LABELS regression TIMEOUT 300)
 # -parallel: byte-identical to the serial run on 1, 2 and 3 processes (tests/parallel's script),
 # the 2D tutorial and the 3D case, recursive bisection.
