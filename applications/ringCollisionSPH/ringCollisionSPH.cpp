@@ -4,11 +4,11 @@
 #include "RingCollisionModel.hpp"
 
 #include "modules/ringCollision/RingCollision.hpp"
-#include "sph/setups/SolverModule.hpp"
+#include "sph/setups/DecomposableModule.hpp"
 
 int main(int argc, char** argv)
 {
-    return sph::setups::runModule<sph::modules::RingCollision<RingCollisionModel>>(
+    return sph::setups::runDecomposableModule<sph::modules::RingCollision<RingCollisionModel>>(
         argc, argv, "ringCollisionSPH",
         "Collision of two elastic rings (SPH elastic solid: Jaumann-rate Hooke's law, artificial\n"
         "viscosity, artificial stress in principal axes, XSPH). Reads system/controlDict,\n"

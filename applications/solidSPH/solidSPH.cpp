@@ -7,12 +7,12 @@
 
 #include "modules/solid/Solid.hpp"
 #include "sph/io/ArgList.hpp"
-#include "sph/setups/SolverModule.hpp"
+#include "sph/setups/DecomposableModule.hpp"
 
 int main(int argc, char** argv)
 {
     sph::io::ArgList::allowDryRun();
-    return sph::setups::runModule<sph::modules::SolidInDimension<SolidSPHModel>>(
+    return sph::setups::runDecomposableModule<sph::modules::SolidInDimension<SolidSPHModel>>(
         argc, argv, "solidSPH",
         "Elastic solids in 2D or 3D with their particles from constant/geometryDict (solid\n"
         "regions, each with its initial velocity; fixed regions as a clamp): collisions,\n"

@@ -74,6 +74,34 @@ if(SPH_WITH_MPI)
                      ${PROJECT_SOURCE_DIR}/tutorials/periodicHill
                      ${SPH_TEST_WORK}/parallel/hillRestart 0.1 ${MPIEXEC_EXECUTABLE}
                      periodicHillSPH)
+    # The updated-Lagrangian solids: the stress, sigma / rho^2 and the artificial stress of the
+    # halo, the body labels migrating with their particles, the monitors (solidEnergy, the
+    # bodies, the summary) from rank 0's gathered set; the rings in contact across the cut
+    # (simple (2 1): the contact plane). The kernel-corrected momentum equation: B^{-1} of the
+    # halo from its owners. Both applications restarted across process counts.
+    sph_parallel_identical(ringCollision ringCollision 1e-5 ringCollisionSPH
+                           "bisection simple2x1 bisection")
+    sph_parallel_identical(ringCollisionCorrected ringCollision 1e-5 ringCollisionSPH
+                           "bisection bisection simple3x1"
+                           system/sphSchemes velocityGradient kernelCorrected)
+    sph_parallel_identical(solidRings2D solidRings2D 1e-5 solidSPH
+                           "bisection simple2x1 simple3x1")
+    sph_parallel_identical(solidSpheres3D solidSpheres3D 6e-6 solidSPH
+                           "bisection simple2x1x1 bisection")
+    add_test(NAME parallel_ringCollisionRestart
+             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/parallelRestart.sh ${CMAKE_BINARY_DIR}/bin
+                     ${PROJECT_SOURCE_DIR}/tutorials/ringCollision
+                     ${SPH_TEST_WORK}/parallel/ringRestart 2e-5 ${MPIEXEC_EXECUTABLE}
+                     ringCollisionSPH)
+    add_test(NAME parallel_solidRestart
+             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/parallelRestart.sh ${CMAKE_BINARY_DIR}/bin
+                     ${PROJECT_SOURCE_DIR}/tutorials/solidRings2D
+                     ${SPH_TEST_WORK}/parallel/solidRestart 2e-5 ${MPIEXEC_EXECUTABLE} solidSPH)
+    set_tests_properties(parallel_ringCollisionIdentical parallel_ringCollisionCorrectedIdentical
+                         parallel_solidRings2DIdentical parallel_solidSpheres3DIdentical
+                         PROPERTIES LABELS parallel TIMEOUT 600)
+    set_tests_properties(parallel_ringCollisionRestart parallel_solidRestart
+                         PROPERTIES LABELS parallel TIMEOUT 900)
     # The default output of a decomposed run, one piece per process (.pvtp): read by the tools
     # and python/sphsuite as the serial run's particles; continued on another count; by
     # ParaView (pvbatch, label paraview, as tests/paraview: fails saying what is missing).

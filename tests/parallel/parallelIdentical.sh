@@ -10,7 +10,7 @@
 #                            [APP [DECOMPOSITIONS [FILE KEY VALUE]...]]
 #   APP             the application (default damBreakSPH)
 #   DECOMPOSITIONS  one word per process count 1, 2, 3: 'bisection' (recursiveBisection) or
-#                   'simpleNXxNY', e.g. "bisection simple2x1 simple3x1"
+#                   'simpleNXxNY' ('simpleNXxNYxNZ' in 3D), e.g. "bisection simple2x1 simple3x1"
 #   FILE KEY VALUE  entries of the case to set or add (e.g. system/sphSchemes wallModel
 #                   boundaryParticles; a dictionary value with its braces)
 set -u
@@ -44,7 +44,7 @@ for np in 1 2 3; do
     simple*x*)
         sph_set $c/system/decomposeParDict method simple
         n=${how#simple}
-        printf 'simpleCoeffs { n (%s %s); }\n' "${n%x*}" "${n#*x}" >> $c/system/decomposeParDict
+        printf 'simpleCoeffs { n (%s); }\n' "${n//x/ }" >> $c/system/decomposeParDict
         ;;
     *) echo "FAIL: unknown decomposition '$how'"; exit 1 ;;
     esac

@@ -104,8 +104,8 @@ stopAfterCheckpoint() {
     done
     if [ "$how" = signal ]; then
         # mpirun's children are the ranks (in rank order of their start); rank 1 by its rank
-        # variable.
-        for pid in $(pgrep -P "$(pgrep -P $job)" "$app"); do
+        # variable (matched by the command line: a process name is cut to 15 characters).
+        for pid in $(pgrep -P "$(pgrep -P $job)" -f "$bin/$app"); do
             grep -qz '^OMPI_COMM_WORLD_RANK=1$' /proc/$pid/environ && kill -TERM $pid
         done
     else

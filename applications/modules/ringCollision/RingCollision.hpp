@@ -22,6 +22,9 @@
 //   contactStart, contactEnd   first and last sampled time the rings interact (gap < 2h)
 //   finalUx0, finalUx1         ring velocities at the end (rebound: signs reversed)
 //   finalGap                   smallest distance between the rings at the end (capped at 2h)
+// With -parallel (setups/DecomposableModule.hpp) the case's system/decomposeParDict is read
+// with the rest, setUp distributes the sorted set over the processes, and the monitors and the
+// summary run on rank 0 on the whole set gathered after every step (setups::monitoredScene).
 #pragma once
 
 #include "modules/ringCollision/BodyMonitor.hpp"
@@ -30,6 +33,7 @@
 #include "sph/io/CaseFiles.hpp"
 #include "sph/io/VtpWriter.hpp"
 #include "sph/scene/SolidScene.hpp"
+#include "sph/setups/DecomposableModule.hpp"
 #include "sph/setups/SceneSetUp.hpp"
 #include "sph/setups/SolidRunSettings.hpp"
 
@@ -66,6 +70,11 @@ public:
         dx_ = rings_.dx;
         h_ = settings_.hOverDx * dx_;
         speed_ = rings_.machNumber * settings_.material.c0();
+        if (args.parallel())
+        {
+            decomposition_ = setups::readDecomposition(files, Model::dim);
+            writes_ = parallel::Communicator::world().master();
+        }
     }
 
     void setUp()
@@ -105,12 +114,14 @@ public:
         std::printf("deltaT  : acoustic %g s, artificial viscosity %g s; safety factor %g\n",
                     limits_.acoustic(speed_), limits_.artificialViscosity(speed_),
                     settings_.control.safetyFactor);
+        if (decomposition_) setups::distributeScene(scene, *decomposition_, distribution_);
     }
 
     void run()
     {
         auto& scene = *scene_;
-        sampler_.emplace(scene.particles(), scene.body(), 2, 1.5 * dx_, contact_);
+        const auto& seen = setups::monitoredScene(scene, whole_);  // -parallel: rank 0's whole
+        sampler_.emplace(seen.particles(), seen.body(), 2, 1.5 * dx_, contact_);
         // The bodies files (ringBodies entries), their last row times in every checkpoint.
         BodyFiles<2> bodyFiles("ringBodies", *sampler_, settings_);
         using Scene = SolidScene<Model>;
@@ -144,13 +155,16 @@ public:
                 return state;
             },
             [&](const io::CheckpointState& c) { c.unpackScalars("ringMonitor", running()); },
-            addMonitors);
+            addMonitors, whole_ ? &*whole_ : nullptr);
     }
 
     void postProcess()
     {
-        // The final state is always sampled (the bodies files' final rows are the same state).
-        const BodySample& final = sampler_->at(lastStep_);
+        if (!writes_) return;  // -parallel: rank 0 sums up
+        // The final state is always sampled (the bodies files' final rows are the same state);
+        // a restart at endTime takes no step: its final state is the checkpoint's, sampled
+        // afresh (as step -2, which no sample holds).
+        const BodySample& final = sampler_->at(lastStep_ >= 0 ? lastStep_ : -2);
         last_ = final.bodies;
         worst();
         const std::vector<std::pair<const char*, double>> figures{
@@ -213,6 +227,10 @@ private:
     Real contact_ = 0;   // the kernel support: closer, the rings interact
     std::optional<SolidScene<Model>> scene_;
     TimeStepLimits limits_;
+    std::optional<parallel::Decomposition> decomposition_;  // -parallel only
+    std::optional<typename SolidScene<Model>::Distribution> distribution_;
+    std::optional<SolidScene<Model>> whole_;  // -parallel, rank 0: what the monitors see
+    bool writes_ = true;                      // this process sums up (rank 0 or serial)
 
     std::optional<BodySampler> sampler_;
     std::vector<BodyState> last_;

@@ -26,6 +26,10 @@
 //   contactStart, contactEnd    first and last sampled time two bodies interact (gap < 2h; -1:
 //                               never)
 //   finalUxB ... (UyB, UzB)     each body's centre-of-mass velocity at the end
+// With -parallel (setups/DecomposableModule.hpp) the case's system/decomposeParDict is read
+// with the rest, setUp distributes the sorted set over the processes, and the monitors and the
+// summary run on rank 0 on the whole set gathered after every step (setups::monitoredScene);
+// -dryRun writes its particles from rank 0.
 // SolidInDimension<ModelOf> holds Solid<ModelOf<2>> or Solid<ModelOf<3>> with the case's walls,
 // as the geometryDict's 'dimensions' and sphSchemes' 'wallModel' ask: one binary runs all four.
 #pragma once
@@ -39,6 +43,7 @@
 #include "sph/io/CaseFiles.hpp"
 #include "sph/io/VtpWriter.hpp"
 #include "sph/scene/SolidScene.hpp"
+#include "sph/setups/DecomposableModule.hpp"
 #include "sph/setups/SceneSetUp.hpp"
 #include "sph/setups/SolidRunSettings.hpp"
 
@@ -69,6 +74,11 @@ public:
         checkRegions();
         dx_ = geometry_.dx();
         h_ = settings_.hOverDx * dx_;
+        if (args.parallel())
+        {
+            decomposition_ = setups::readDecomposition(files, Dim);
+            writes_ = parallel::Communicator::world().master();
+        }
     }
 
     void setUp()
@@ -82,6 +92,7 @@ public:
                     geometry::regionSummary(generated).c_str());
         if (dryRun_)
         {
+            if (!writes_) return;
             const auto vtp = geometry::writeParticles(files_.dir(), files_.name(), generated,
                                                       particles);
             std::printf("-dryRun: wrote %s; no time step taken\n", vtp.string().c_str());
@@ -114,13 +125,15 @@ public:
         std::printf("deltaT  : acoustic %g s, artificial viscosity %g s; safety factor %g\n",
                     limits_.acoustic(speed_), limits_.artificialViscosity(speed_),
                     settings_.control.safetyFactor);
+        if (decomposition_) setups::distributeScene(scene, *decomposition_, distribution_);
     }
 
     void run()
     {
         if (dryRun_) return;
         auto& scene = *scene_;
-        sampler_.emplace(scene.particles(), scene.body(), nBodies_, 1.5 * dx_, contact_);
+        const auto& seen = setups::monitoredScene(scene, whole_);  // -parallel: rank 0's whole
+        sampler_.emplace(seen.particles(), seen.body(), nBodies_, 1.5 * dx_, contact_);
         maxClusters_.assign(nBodies_, 0);
         minLargest_.assign(nBodies_, 1);
         BodyFiles<Dim> bodyFiles("solidBodies", *sampler_, settings_);
@@ -168,12 +181,12 @@ public:
                 maxClusters_.assign(bodies.begin(), bodies.begin() + nBodies_);
                 minLargest_.assign(bodies.begin() + nBodies_, bodies.end());
             },
-            addMonitors);
+            addMonitors, whole_ ? &*whole_ : nullptr);
     }
 
     void postProcess()
     {
-        if (dryRun_) return;
+        if (dryRun_ || !writes_) return;  // -parallel: rank 0 sums up
         const auto& final = sampler_->at(lastStep_);
         worst(final.bodies);
         std::vector<std::pair<std::string, double>> figures{
@@ -280,6 +293,10 @@ private:
     std::vector<std::string> bodyNames_;
     std::optional<SolidScene<Model>> scene_;
     TimeStepLimits limits_;
+    std::optional<parallel::Decomposition> decomposition_;  // -parallel only
+    std::optional<typename SolidScene<Model>::Distribution> distribution_;
+    std::optional<SolidScene<Model>> whole_;  // -parallel, rank 0: what the monitors see
+    bool writes_ = true;                      // this process sums up (rank 0 or serial)
 
     std::optional<BodySamplerOf<Dim>> sampler_;
     long lastStep_ = 0;

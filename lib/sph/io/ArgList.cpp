@@ -94,7 +94,8 @@ ArgList::ArgList(int argc, char** argv, std::string application, std::string des
         {
             if (!parallelAllowed)
                 throw FatalError("option -parallel: " + application_ +
-                                 " does not run decomposed yet (the fluid applications do)");
+                                 " does not run decomposed yet (the fluid applications, "
+                                 "ringCollisionSPH and solidSPH do)");
             parallel_ = true;
         }
         else if (spec_.restartOptions && dryRunAllowed && arg == "-dryRun")

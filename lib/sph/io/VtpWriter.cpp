@@ -163,10 +163,10 @@ void VtpWriter::write(const ParticleSet<Dim>& ps, double time,
 
 template <int Dim>
 void VtpWriter::writePiece(const ParticleSet<Dim>& ps, double time, std::size_t number,
-                           int piece)
+                           int piece, const std::vector<PointArray>& extra)
 {
-    writeState(ps, time, {}, caseDir_ / "VTK" / fileName(number, "_" + std::to_string(piece) +
-                                                                    ".vtp"));
+    writeState(ps, time, extra,
+               caseDir_ / "VTK" / fileName(number, "_" + std::to_string(piece) + ".vtp"));
 }
 
 void VtpWriter::writePieces(double time, int pieces)
@@ -365,8 +365,10 @@ void VtpWriter::writePvd() const
 
 template void VtpWriter::write<2>(const ParticleSet<2>&, double, const std::vector<PointArray>&);
 template void VtpWriter::write<3>(const ParticleSet<3>&, double, const std::vector<PointArray>&);
-template void VtpWriter::writePiece<2>(const ParticleSet<2>&, double, std::size_t, int);
-template void VtpWriter::writePiece<3>(const ParticleSet<3>&, double, std::size_t, int);
+template void VtpWriter::writePiece<2>(const ParticleSet<2>&, double, std::size_t, int,
+                                      const std::vector<PointArray>&);
+template void VtpWriter::writePiece<3>(const ParticleSet<3>&, double, std::size_t, int,
+                                      const std::vector<PointArray>&);
 template void VtpWriter::addGhostsWith<2>(std::function<void(ParticleSet<2>&)>);
 template void VtpWriter::addGhostsWith<3>(std::function<void(ParticleSet<3>&)>);
 

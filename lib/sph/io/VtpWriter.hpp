@@ -83,7 +83,8 @@ public:
     // numbered 'number' (every process, the same number: the next one of the writing
     // process's series); not listed in the .pvd.
     template <int Dim>
-    void writePiece(const ParticleSet<Dim>& ps, double time, std::size_t number, int piece);
+    void writePiece(const ParticleSet<Dim>& ps, double time, std::size_t number, int piece,
+                    const std::vector<PointArray>& extra = {});
     // Then, on the process that writes the .pvd (it wrote a piece of this write too): the .pvtp
     // of 'pieces' pieces numbered nextNumber(), listed in the .pvd.
     void writePieces(double time, int pieces);

@@ -49,6 +49,7 @@ public:
     void updateState(ParticleSet<Dim>& ps, const Terms& terms)
     {
         const std::size_t n = ps.realCount();
+        haloS_.clear();
         stressRho2_.resize(n);
         if constexpr (hasArtificialStress) artificial_.resize(n);
         correctsMomentum_ = correctsMomentum(terms);
@@ -68,7 +69,7 @@ public:
 
     FieldView fieldView(const ParticleSet<Dim>& ps) const
     {
-        return FieldView(ps, S_.data(), stressRho2_.data(),
+        return FieldView(ps, haloS_.empty() ? S_.data() : haloS_.data(), stressRho2_.data(),
                          hasArtificialStress ? artificial_.data() : nullptr);
     }
 
@@ -109,6 +110,60 @@ public:
     {
         ParticleSet<Dim>::permuteField(S_, order);
         ParticleSet<Dim>::permuteField(body_, order);
+    }
+
+    // Domain decomposition (parallel/ParticleDistribution.hpp, Scene's hooks).
+    // What travels with a particle when it migrates or the set is re-sorted: S and the body.
+    struct CarriedState
+    {
+        Tensor<Dim> S;
+        double body;
+    };
+    std::vector<CarriedState> carriedState() const
+    {
+        std::vector<CarriedState> out(S_.size());
+        for (std::size_t i = 0; i < S_.size(); ++i) out[i] = {S_[i], double(body_[i])};
+        return out;
+    }
+    void takeCarriedState(const std::vector<CarriedState>& state)
+    {
+        S_.resize(state.size());
+        body_.resize(state.size());
+        for (std::size_t i = 0; i < state.size(); ++i)
+            S_[i] = state[i].S, body_[i] = static_cast<int>(state[i].body);
+    }
+    // What the halo brings besides the ParticleSet's fields: S, sent alongside the own
+    // particles' (haloState(), filled by exchangeHalo); then afterHalo makes sigma / rho^2 and R
+    // of the halo's particles from their rho and S as their owners do (the same operations on
+    // the same values: the same bits), and completeHalo, after the normalisation pass over the
+    // own particles, brings the halo's B^{-1} from their owners (a second exchange: B_j needs
+    // j's whole neighbourhood).
+    std::vector<Tensor<Dim>>& haloState()
+    {
+        haloS_ = S_;
+        return haloS_;
+    }
+    void afterHalo(const ParticleSet<Dim>& ps, const Terms& terms)
+    {
+        const std::size_t n = ps.realCount(), all = ps.size();
+        stressRho2_.resize(all);
+        if constexpr (hasArtificialStress) artificial_.resize(all);
+        for (std::size_t i = n; i < all; ++i)
+        {
+            const Real rho = ps.rho[i];
+            const Tensor<Dim> sigma = haloS_[i] - eos_.pressure(rho) * Tensor<Dim>::Identity();
+            stressRho2_[i] = sigma / (rho * rho);
+            if constexpr (hasArtificialStress)
+                artificial_[i] =
+                    terms.template get<terms::SolidArtificialStress>().particleStress(sigma, rho);
+        }
+    }
+    template <class Distribution>
+    void completeHalo(const Distribution& distribution, FieldView& f)
+    {
+        if (!f.normInv) return;
+        distribution.exchangeHaloValues(normInv_);
+        f.normInv = normInv_.data();
     }
 
     void addMemoryUse(MemoryUse& use) const
@@ -176,6 +231,7 @@ private:
     Eos eos_;
     std::vector<int> body_;
     std::vector<Tensor<Dim>> S_, stressRho2_, artificial_, normInv_;
+    std::vector<Tensor<Dim>> haloS_;  // decomposed: S of the own particles and the halo's
     bool correctsMomentum_ = false;
 };
 

@@ -25,6 +25,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <functional>
 #include <limits>
 #include <map>
 #include <optional>
@@ -62,10 +63,41 @@ public:
     {
         return distribution_ ? whole_ : scene_.particles();
     }
-    // Refresh the gathered set (a collective call: every process makes it).
+    // Refresh the gathered set (a collective call: every process makes it), and the scene's
+    // per-particle state of gatherStateWith.
     void gather()
     {
-        if (distribution_) whole_ = distribution_->gather(scene_.particles());
+        if (!distribution_) return;
+        whole_ = distribution_->gather(scene_.particles());
+        if (!ownState_) return;
+        const io::StateMap whole = wholeStateOf(ownState_());
+        if (writes()) gathered_(whole_, whole);
+    }
+    // Also gather the per-particle state 'own' gives (each entry the same number of values per
+    // own particle: an elastic solid's stress and body labels) at every gather(); 'gathered'
+    // receives the whole set and that state, in the serial run's order, on rank 0.
+    void gatherStateWith(std::function<io::StateMap()> own,
+                         std::function<void(const ParticleSet<Dim>&, const io::StateMap&)>
+                             gathered)
+    {
+        ownState_ = std::move(own);
+        gathered_ = std::move(gathered);
+    }
+    // Each write's point arrays besides the particles' fields: of the own particles (a piece)
+    // and of the whole set (rank 0, 'parallelOutput gathered'; after gather()).
+    std::function<std::vector<io::PointArray>()> ownArrays, wholeArrays;
+    // The per-particle 'own' state of every process in the serial run's order (a collective
+    // call; rank 0 gets the whole, the others empty entries).
+    io::StateMap wholeStateOf(const io::StateMap& own) const
+    {
+        io::StateMap whole;
+        for (const std::string& key : unionOfKeys(distribution_->communicator(), own))
+        {
+            const auto entry = own.find(key);
+            whole[key] = distribution_->gatherValues(entry == own.end() ? std::vector<double>{}
+                                                                        : entry->second);
+        }
+        return whole;
     }
 
     // make() on rank 0 only (it may open files or refuse the case); its error is every
@@ -129,7 +161,9 @@ public:
             gather();  // the function objects that sample at writes read it
             if (gathered)
             {
-                if (writes()) writer.write(whole_, time);
+                if (writes())
+                    writer.write(whole_, time,
+                                 wholeArrays ? wholeArrays() : std::vector<io::PointArray>{});
                 return;
             }
             // The write's number is rank 0's (the others' writers list nothing); the .pvtp
@@ -140,7 +174,8 @@ public:
             try
             {
                 writer.writePiece(scene_.particles(), time,
-                                  static_cast<std::size_t>(number[0]), comm.rank());
+                                  static_cast<std::size_t>(number[0]), comm.rank(),
+                                  ownArrays ? ownArrays() : std::vector<io::PointArray>{});
             }
             catch (const FatalError& e)
             {
@@ -162,15 +197,8 @@ public:
             gather();
             return whole_;
         };
-        loop.processes.wholeState = [this, &comm](const io::StateMap& own) {
-            io::StateMap whole;
-            for (const std::string& key : unionOfKeys(comm, own))
-            {
-                const auto entry = own.find(key);
-                whole[key] = distribution_->gatherValues(entry == own.end() ? std::vector<double>{}
-                                                                            : entry->second);
-            }
-            return whole;
+        loop.processes.wholeState = [this](const io::StateMap& own) {
+            return wholeStateOf(own);
         };
         loop.processes.countsOverProcesses = [&comm](const TypeCounts& here) {
             return summed(comm, here);
@@ -238,6 +266,8 @@ private:
     Scene& scene_;
     const typename Scene::Distribution* distribution_;
     ParticleSet<Dim> whole_;
+    std::function<io::StateMap()> ownState_;
+    std::function<void(const ParticleSet<Dim>&, const io::StateMap&)> gathered_;
 };
 
 } // namespace sph::parallel

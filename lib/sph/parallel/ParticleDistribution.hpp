@@ -199,6 +199,7 @@ public:
         std::vector<std::vector<double>> send(p);
         const Real support2 = support * support;
         const std::size_t mine = ps.size();  // own particles and own images
+        haloSent_.assign(p, {});
         for (std::size_t q = 0; q < p; ++q)
         {
             if (static_cast<int>(q) == comm_.rank()) continue;
@@ -213,11 +214,13 @@ public:
                     d2 += d * d;
                 }
                 if (d2 > support2) continue;
+                haloSent_[q].push_back(i);
                 pack(ps, i, keyOf(i), send[q]);
                 if (alongside) Bytes<T>::pack((*alongside)[i], send[q]);
             }
         }
         const auto received = comm_.exchange(send);
+        haloSources_ = mine;
         for (const auto& buffer : received)
             for (std::size_t k = 0; k < buffer.size(); k += size)
             {
@@ -234,6 +237,24 @@ public:
                 haloKeys_.push_back(r.key);
                 if (alongside) alongside->push_back(Bytes<T>::unpack(buffer, k + recordSize(ps)));
             }
+    }
+
+    // A field of the last halo's particles from their owners: 'values' holds one per own
+    // particle and own image (as exchangeHalo's 'alongside'); the halo's are appended, in the
+    // halo's order. For a field computed in a pass over the own particles after the halo was
+    // made that the terms read at neighbours (an elastic solid's kernel normalisation).
+    template <class T>
+    void exchangeHaloValues(std::vector<T>& values) const
+    {
+        if (values.size() != haloSources_)
+            throw FatalError("parallel halo: " + std::to_string(values.size()) + " values for " +
+                             std::to_string(haloSources_) + " particles and images");
+        std::vector<std::vector<double>> send(haloSent_.size());
+        for (std::size_t q = 0; q < haloSent_.size(); ++q)
+            for (std::size_t i : haloSent_[q]) Bytes<T>::pack(values[i], send[q]);
+        for (const auto& buffer : comm_.exchange(send))
+            for (std::size_t k = 0; k < buffer.size(); k += Bytes<T>::width)
+                values.push_back(Bytes<T>::unpack(buffer, k));
     }
 
     // Drop the halo and the wall images (the ghost slots and the wall distances past the real
@@ -552,6 +573,8 @@ private:
     std::vector<std::int64_t> keys_;
     std::vector<std::int64_t> haloKeys_;  // of the ghost slots: own wall images, then the halo
     std::size_t ownImages_ = 0;           // own wall images at the start of the ghost slots
+    std::vector<std::vector<std::size_t>> haloSent_;  // of the last halo: what went to whom
+    std::size_t haloSources_ = 0;                     // own particles and images it was made of
     Cells sortGrid_;               // the grid of the last sort (ownership between sorts)
     std::vector<long> cellCount_;  // the whole set's particles per cell at the last sort
     std::vector<int> owners_;      // the owner of each cell of sortGrid_

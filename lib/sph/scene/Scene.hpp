@@ -52,6 +52,19 @@ struct RecordOf<List<Terms...>>
     template <int Dim>
     using type = terms::ComposeRates<Dim, Terms...>;
 };
+// A material with per-particle state of its own that travels with the particles and into the
+// halo when the scene is decomposed (an elastic solid's stress: ElasticSolid::CarriedState).
+template <class M, class = void>
+struct HasCarriedState : std::false_type {};
+template <class M>
+struct HasCarriedState<M, std::void_t<typename M::CarriedState>> : std::true_type {};
+// The rates and the material's state of one particle, carried together.
+template <class Rates, class State>
+struct CarriedRecord
+{
+    Rates rates;
+    State state;
+};
 template <class M, class P, class = void>
 struct HasMaterialBeginStep : std::false_type {};
 template <class M, class P>
@@ -121,13 +134,22 @@ public:
         if (transport) updateTransportOffset();
         if (distribution_)
         {
-            distribution_->exchangeHalo(particles_, kernel_.support(), domain_,
-                                        transport ? &transportOffset_ : nullptr);
+            if constexpr (carriesMaterialState)  // the material's fields the terms read
+            {
+                distribution_->exchangeHalo(particles_, kernel_.support(), domain_,
+                                            &material_.haloState());
+                material_.afterHalo(particles_, terms_);
+            }
+            else
+                distribution_->exchangeHalo(particles_, kernel_.support(), domain_,
+                                            transport ? &transportOffset_ : nullptr);
             distribution_->buildCells(cells_, particles_, domain_, kernel_.support());
         }
         else cells_.build(particles_.x, particles_.size(), domain_, kernel_.support());
         FieldView f = material_.fieldView(particles_);
         material_.beforePairs(particles_, cells_, domain_, kernel_, f);
+        if constexpr (carriesMaterialState)
+            if (distribution_) material_.completeHalo(*distribution_, f);
         if (transport) f.transportOffset = transportOffset_.data();
         rates_.resize(particles_.realCount());
         const Real support2 = kernel_.support() * kernel_.support();
@@ -142,7 +164,9 @@ public:
     {
         if (distribution_)  // across processes, the rates with their particles
         {
-            distribution_->sortByCell(particles_, domain_, kernel_.support(), &rates_);
+            withCarried([&](auto* carried) {
+                distribution_->sortByCell(particles_, domain_, kernel_.support(), carried);
+            });
             return;
         }
         particles_.clearGhosts();
@@ -163,7 +187,12 @@ public:
     void distributeOver(Distribution& distribution)
     {
         distribution_ = &distribution;
-        distribution.distributeReplicated(particles_, domain_, kernel_.support());
+        if constexpr (carriesMaterialState)
+            withCarried([&](auto* carried) {
+                distribution.distributeReplicated(particles_, domain_, kernel_.support(), true,
+                                                  carried);
+            });
+        else distribution.distributeReplicated(particles_, domain_, kernel_.support());
         rates_.clear();
     }
     // keepOwnParticles: a restart gave every process the checkpoint's whole set (and the
@@ -172,14 +201,25 @@ public:
     // particles: the leapfrog's next kick and the transport velocity's next offset read them.
     void keepOwnParticles()
     {
-        distribution_->distributeReplicated(particles_, domain_, kernel_.support(), false,
-                                            &rates_);
+        withCarried([&](auto* carried) {
+            distribution_->distributeReplicated(particles_, domain_, kernel_.support(), false,
+                                                carried);
+        });
     }
     void migrate()
     {
-        if (distribution_) distribution_->migrate(particles_, &rates_);
+        if (distribution_)
+            withCarried([&](auto* carried) { distribution_->migrate(particles_, carried); });
     }
     const Distribution* distribution() const { return distribution_; }
+    // The same scene on one process (a copy, not decomposed): what rank 0 makes of the gathered
+    // set for the monitors that need the whole scene (setups/SolidRunSettings.hpp).
+    Scene undistributedCopy() const
+    {
+        Scene copy(*this);
+        copy.distribution_ = nullptr;
+        return copy;
+    }
 
     // Integrator interface.
     ParticleSet<Dim>& particles() { return particles_; }
@@ -312,6 +352,38 @@ public:
     }
 
 private:
+    static constexpr bool carriesMaterialState = detail::HasCarriedState<Material>::value;
+    static_assert(!(carriesMaterialState && hasTransport),
+                  "the halo sends one field alongside: the material's or the transport offset");
+
+    // move(carried): a migration or sort of the decomposed set, 'carried' what travels with each
+    // particle: the rates and, for a material with state of its own, that state (the rates
+    // default where there are none yet; they stay empty then).
+    template <class Move>
+    void withCarried(Move&& move)
+    {
+        if constexpr (!carriesMaterialState) move(&rates_);
+        else
+        {
+            using Record = detail::CarriedRecord<SceneRates, typename Material::CarriedState>;
+            const std::size_t n = particles_.realCount();
+            const bool rated = rates_.size() == n;
+            const auto state = material_.carriedState();
+            std::vector<Record> carried(n);
+            for (std::size_t i = 0; i < n; ++i)
+                carried[i] = {rated ? rates_[i] : SceneRates{}, state[i]};
+            move(&carried);
+            std::vector<typename Material::CarriedState> moved(carried.size());
+            rates_.clear();
+            for (std::size_t i = 0; i < carried.size(); ++i)
+            {
+                moved[i] = carried[i].state;
+                if (rated) rates_.push_back(carried[i].rates);
+            }
+            material_.takeCarriedState(moved);
+        }
+    }
+
     // The fused loop of computeRates over the terms that are on ('active').
     template <class Active>
     void pairLoop(const FieldView& f, Real support2, const Active& active)

@@ -7,6 +7,7 @@
 #include "sph/functionObjects/FunctionObjectTypes.hpp"
 #include "sph/functionObjects/SolidEnergyMonitor.hpp"
 #include "sph/io/VtpWriter.hpp"
+#include "sph/parallel/GatheredOutput.hpp"
 #include "sph/scene/TimeLoop.hpp"
 #include "sph/setups/RunSettings.hpp"
 #include "sph/solid/ElasticMaterial.hpp"
@@ -16,6 +17,7 @@
 #include <functional>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <string>
 #include <type_traits>
 
@@ -100,6 +102,18 @@ std::vector<io::PointArray> solidArrays(const Scene& scene, const std::string& b
     else return {xx, yy, xy, zz, vm, body};
 }
 
+// -parallel: the scene the solid's monitors see on rank 0, the whole set gathered in the serial
+// run's order (a copy of the scene, not decomposed, that runSolidScene refreshes after every
+// step), so that their sums run in the serial order and their files are the serial run's byte
+// for byte; in a serial run, and on the other processes, the scene itself.
+template <class Scene>
+const Scene& monitoredScene(const Scene& scene, std::optional<Scene>& whole)
+{
+    if (!scene.distribution() || !scene.distribution()->communicator().master()) return scene;
+    whole.emplace(scene.undistributedCopy());
+    return *whole;
+}
+
 // Run a built solid scene to endTime (or until 'stop' answers a reason): .vtp/.pvd output with
 // the stress arrays, the function objects of system/controlDict's 'functions' (the energy
 // monitor solidEnergy, on by default, probes, fieldMinMax: functionObjects/
@@ -110,6 +124,12 @@ std::vector<io::PointArray> solidArrays(const Scene& scene, const std::string& b
 // go into every checkpoint; 'saveState' and 'restoreState' add the application's own (its
 // monitors' running figures); 'addFunctionObjects' adds the application's own function-object
 // types and default entries (its monitors) to the table, after solidEnergy.
+// Decomposed (Scene::distributeOver): 'whole' is monitoredScene's copy on rank 0 (null on the
+// others): the function objects, the energies, the artificial viscosity's work and
+// 'extraMonitor' run there only, on the whole set gathered after every step (with the stress
+// and body labels); the output and the checkpoints are those of parallel/GatheredOutput.hpp
+// (the stress arrays of each piece or of the gathered set; the stress and body labels in the
+// checkpoint gathered in the serial run's order).
 template <class Model, class Scene>
 void runSolidScene(Scene& scene, const SolidRunSettings& settings, io::CaseFiles& files,
                    const TimeStepLimits& limits, const std::string& bodyName,
@@ -119,8 +139,26 @@ void runSolidScene(Scene& scene, const SolidRunSettings& settings, io::CaseFiles
                    const std::function<std::string()>& stop = {},
                    const std::function<io::StateMap()>& saveState = {},
                    const std::function<void(const io::CheckpointState&)>& restoreState = {},
-                   const functionObjects::AddFunctionObjects<Scene>& addFunctionObjects = {})
+                   const functionObjects::AddFunctionObjects<Scene>& addFunctionObjects = {},
+                   Scene* whole = nullptr)
 {
+    parallel::GatheredOutput<Scene> output(scene);
+    if (output.decomposed() && output.writes() != (whole != nullptr))
+        throw FatalError("runSolidScene: a decomposed run needs the whole scene on rank 0 "
+                         "(monitoredScene)");
+    const Scene& seen = whole ? *whole : scene;
+    if (output.decomposed())
+    {
+        output.gatherStateWith([&scene] { return scene.saveState(); },
+                               [whole](const ParticleSet<Scene::Dim>& ps, const io::StateMap& s) {
+                                   whole->particles() = ps;
+                                   whole->restoreState(io::CheckpointState{s, "(gathered)"});
+                               });
+        output.gather();
+        output.ownArrays = [&] { return solidArrays(scene, bodyName); };
+        output.wholeArrays = [&] { return solidArrays(seen, bodyName); };
+    }
+    const bool monitors = output.writes();  // rank 0 or a serial run
     // The energies of the current step, summed once for the solidEnergy file and extraMonitor.
     const Real shearModulus = settings.material.shearModulus();
     long step = 0, energyStep = -1;
@@ -130,13 +168,13 @@ void runSolidScene(Scene& scene, const SolidRunSettings& settings, io::CaseFiles
     const auto energies = [&]() {
         if (energyStep != step)
         {
-            energy = functionObjects::SolidEnergyOf<Scene::Dim>::of(scene, shearModulus);
+            energy = functionObjects::SolidEnergyOf<Scene::Dim>::of(seen, shearModulus);
             viscousWork.fill(energy);
         }
         energyStep = step;
         return energy;
     };
-    const auto view = functionObjects::sceneView(scene);
+    const auto view = functionObjects::sceneView(seen);
     using View = std::decay_t<decltype(view)>;
     auto table = functionObjects::genericFunctionObjects<View>();
     using EnergyMonitor = functionObjects::SolidEnergyMonitor<Scene::Dim>;
@@ -146,8 +184,10 @@ void runSolidScene(Scene& scene, const SolidRunSettings& settings, io::CaseFiles
               });
     table.addDefault("solidEnergy", "solidEnergy");
     if (addFunctionObjects) addFunctionObjects(table);
-    auto functions = table.create(settings.control.functions.get(), view, files.dir(),
-                                  settings.resumeAfter(), &std::cout);
+    auto functions = output.onMaster([&] {
+        return table.create(settings.control.functions.get(), view, files.dir(),
+                            settings.resumeAfter(), &std::cout);
+    });
     if (settings.control.writeGhosts)
         settings.control.refuse("writeGhosts", "writeGhosts yes: an elastic solid has no ghost "
                                                "particles to write");
@@ -158,30 +198,38 @@ void runSolidScene(Scene& scene, const SolidRunSettings& settings, io::CaseFiles
                                   settings.densityBand[1] * settings.material.rho0);
     TimeLoop<Scene, typename Model::Integrator> loop(scene, settings.control, limits, guard,
                                                      writer, files.dir(), std::cout);
+    output.attach(loop, writer, settings.control.gatheredOutput);
     loop.mayStopAt(settings.mayStopAt);
     if (settings.start) loop.resumeFrom(*settings.start);
-    else
+    else if (monitors)
     {
-        viscousWork.start(scene);
+        viscousWork.start(seen);
         // The monitor files of a restarted run hold the initial rows already.
         functions.start({0.0, 0, 0.0});
         if (extraMonitor) extraMonitor(0.0, 0, energies());
     }
-    loop.extraArrays = [&]() { return solidArrays(scene, bodyName); };
+    if (!output.decomposed()) loop.extraArrays = [&]() { return solidArrays(scene, bodyName); };
     loop.afterStep = [&](Real t, long s, Real dt) {
         step = s;
-        viscousWork.afterStep(scene, dt);
-        functions.execute({t, s, dt});
-        if (extraMonitor) extraMonitor(t, s, energies());
+        output.gather();  // decomposed: the whole set into 'seen' on rank 0
+        if (monitors)
+        {
+            viscousWork.afterStep(seen, dt);
+            functions.execute({t, s, dt});
+            if (extraMonitor) extraMonitor(t, s, energies());
+        }
         if (s % settings.reorderInterval == 0) scene.sortByCell();
+        else scene.migrate();  // decomposed: particles that left their process's cells
     };
     loop.afterWrite = [&](Real t) {
         functions.executeAtWrite({t, loop.step(), loop.lastDeltaT()},
                                  static_cast<long>(writer.written().size()) - 1);
     };
     if (stop) loop.stopRequested = stop;
+    // Decomposed: a collective call (the stress and body labels gathered; rank 0 writes).
     loop.saveState = [&] {
-        auto state = scene.saveState();
+        auto state = output.decomposed() ? output.wholeStateOf(scene.saveState())
+                                         : scene.saveState();
         state["viscousWork"] = viscousWork.state();
         if (saveState) state.merge(saveState());
         return state;
@@ -192,6 +240,7 @@ void runSolidScene(Scene& scene, const SolidRunSettings& settings, io::CaseFiles
         if (restoreState) restoreState(c);
     };
     loop.run();
+    output.gather();  // decomposed: the final state for the application's summary on rank 0
     functions.end({loop.time(), loop.step(), loop.lastDeltaT()});
     std::printf("Wrote %zu time(s) to %s.pvd\n", writer.written().size(),
                 (files.dir() / writer.name()).string().c_str());
