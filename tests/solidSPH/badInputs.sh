@@ -4,7 +4,7 @@
 # wrong: a fluid or a wall region, a clamp without fixedParticles and fixedParticles without a
 # clamp, walls solidSPH is not compiled with, every region fixed, an initial speed at c0, a
 # vector of the other dimension, a term it is not compiled with, a misspelt or impossible
-# material entry, a 2D shape in 3D, 'lattice concentric' on a sphere, -parallel.
+# material entry, a 2D shape in 3D, 'lattice concentric' on a sphere, -dryRun with -parallel.
 # Usage: badInputs.sh BIN_DIR TUTORIALS_DIR WORK_DIR
 set -u
 here=$(cd "$(dirname "$0")" && pwd)
@@ -48,6 +48,6 @@ check concentricSphere "$T" solidSPH "" "geometryDict\", line 26, key 'lattice'"
       "fills an annulus" "sed -i '26s/^/lattice concentric; /' $G"
 check concentricOddWidth "$R" solidSPH "" "geometryDict\", line 27, key 'outerRadius'" \
       "whole number of dx" "sed -i '27s/outerRadius 0.04;/outerRadius 0.0405;/' $G"
-check parallel "$T" solidSPH "-parallel" "-parallel" "unknown option|-parallel" true
+check dryRunParallel "$T" solidSPH "-dryRun -parallel" "-dryRun" "without -parallel" true
 echo "$pass passed, $fail failed"
 [ $fail -eq 0 ]

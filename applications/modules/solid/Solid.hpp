@@ -29,7 +29,7 @@
 // With -parallel (setups/DecomposableModule.hpp) the case's system/decomposeParDict is read
 // with the rest, setUp distributes the sorted set over the processes, and the monitors and the
 // summary run on rank 0 on the whole set gathered after every step (setups::monitoredScene);
-// -dryRun writes its particles from rank 0.
+// -dryRun is a serial run's.
 // SolidInDimension<ModelOf> holds Solid<ModelOf<2>> or Solid<ModelOf<3>> with the case's walls,
 // as the geometryDict's 'dimensions' and sphSchemes' 'wallModel' ask: one binary runs all four.
 #pragma once
@@ -71,6 +71,9 @@ public:
         : files_(files), geometry_(std::move(geometry)), dryRun_(args.dryRun()),
           settings_(setups::SolidRunSettings::read<Model>(files, program, &args))
     {
+        if (dryRun_ && args.parallel())
+            throw FatalError("-dryRun writes the particles from one process: run it without "
+                             "-parallel (and mpirun)");
         checkRegions();
         dx_ = geometry_.dx();
         h_ = settings_.hOverDx * dx_;
@@ -92,7 +95,6 @@ public:
                     geometry::regionSummary(generated).c_str());
         if (dryRun_)
         {
-            if (!writes_) return;
             const auto vtp = geometry::writeParticles(files_.dir(), files_.name(), generated,
                                                       particles);
             std::printf("-dryRun: wrote %s; no time step taken\n", vtp.string().c_str());
