@@ -5,7 +5,7 @@
 # clamp, walls solidSPH is not compiled with, every region fixed, an initial speed at c0, a
 # vector of the other dimension, a term it is not compiled with, a misspelt or impossible
 # material entry, a 2D shape in 3D, 'lattice concentric' on a sphere, modeShape misused,
-# -parallel.
+# -dryRun with -parallel.
 # Usage: badInputs.sh BIN_DIR TUTORIALS_DIR WORK_DIR
 set -u
 here=$(cd "$(dirname "$0")" && pwd)
@@ -62,6 +62,6 @@ check modeShapeAxial "$R" solidSPH "" "geometryDict\", line 29, key 'tipVelocity
 check modeShapeOutsideBeam "$R" solidSPH "" "geometryDict\", line 29, key 'clampAt'" \
       "lies outside the beam" \
       "sed -i '28s/.*//; 29s/velocity.*/modeShape { clampAt 0; length 0.01; tipVelocity (0 1); }/' $G"
-check parallel "$T" solidSPH "-parallel" "-parallel" "unknown option|-parallel" true
+check dryRunParallel "$T" solidSPH "-dryRun -parallel" "-dryRun" "without -parallel" true
 echo "$pass passed, $fail failed"
 [ $fail -eq 0 ]

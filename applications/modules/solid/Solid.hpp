@@ -30,6 +30,10 @@
 // (solid/TotalLagrangianScene.hpp; entries: solid/TotalLagrangianCase.hpp) instead of the seed's
 // updated-Lagrangian one: in 2D, for a single free body (with any 'fixed' clamp regions or
 // fixedPart): it has no contact between bodies, so two or more free bodies are refused.
+// With -parallel (setups/DecomposableModule.hpp) the case's system/decomposeParDict is read
+// with the rest, setUp distributes the sorted set over the processes, and the monitors and the
+// summary run on rank 0 on the whole set gathered after every step (setups::monitoredScene);
+// -dryRun is a serial run's.
 // SolidInDimension<ModelOf> holds Solid<ModelOf<2>> or Solid<ModelOf<3>> with the case's walls,
 // as the geometryDict's 'dimensions' and sphSchemes' 'wallModel' ask: one binary runs all four.
 #pragma once
@@ -43,6 +47,7 @@
 #include "sph/io/CaseFiles.hpp"
 #include "sph/io/VtpWriter.hpp"
 #include "sph/scene/SolidScene.hpp"
+#include "sph/setups/DecomposableModule.hpp"
 #include "sph/setups/SceneSetUp.hpp"
 #include "sph/setups/SolidRunSettings.hpp"
 #include "sph/solid/TotalLagrangianCase.hpp"
@@ -72,10 +77,23 @@ public:
         : files_(files), geometry_(std::move(geometry)), dryRun_(args.dryRun()),
           settings_(setups::SolidRunSettings::read<Model>(files, program, &args))
     {
+        if (dryRun_ && args.parallel())
+            throw FatalError("-dryRun writes the particles from one process: run it without "
+                             "-parallel (and mpirun)");
         checkRegions();
         checkFormulation();
         dx_ = geometry_.dx();
         h_ = settings_.hOverDx * dx_;
+        if (args.parallel() && totalLagrangian_)
+            settings_.schemes->fatal("solidFormulation",
+                                     "the total-Lagrangian solid does not run decomposed "
+                                     "(-parallel) yet: run it serially, or use 'solidFormulation "
+                                     "updatedLagrangian;'");
+        if (args.parallel())
+        {
+            decomposition_ = setups::readDecomposition(files, Dim);
+            writes_ = parallel::Communicator::world().master();
+        }
     }
 
     void setUp()
@@ -126,6 +144,7 @@ public:
         std::printf("deltaT  : acoustic %g s, artificial viscosity %g s; safety factor %g\n",
                     limits_.acoustic(speed_), limits_.artificialViscosity(speed_),
                     settings_.control.safetyFactor);
+        if (decomposition_) setups::distributeScene(scene, *decomposition_, distribution_);
     }
 
     void run()
@@ -139,7 +158,8 @@ public:
     template <class RunModel, class Scene>
     void runScene(Scene& scene)
     {
-        sampler_.emplace(scene.particles(), scene.body(), nBodies_, 1.5 * dx_, contact_);
+        const Scene& seen = monitored(scene);  // -parallel: rank 0's whole
+        sampler_.emplace(seen.particles(), seen.body(), nBodies_, 1.5 * dx_, contact_);
         maxClusters_.assign(nBodies_, 0);
         minLargest_.assign(nBodies_, 1);
         BodyFiles<Dim> bodyFiles("solidBodies", *sampler_, settings_);
@@ -186,12 +206,28 @@ public:
                 maxClusters_.assign(bodies.begin(), bodies.begin() + nBodies_);
                 minLargest_.assign(bodies.begin() + nBodies_, bodies.end());
             },
-            addMonitors);
+            addMonitors, wholeOf(scene));
+    }
+
+    // -parallel: what the monitors see on rank 0 (setups::monitoredScene) and rank 0's whole
+    // copy; the total-Lagrangian solid does not run decomposed (refused), so it is its own.
+    template <class Scene>
+    const Scene& monitored(Scene& scene)
+    {
+        if constexpr (std::is_same_v<Scene, SolidScene<Model>>)
+            return setups::monitoredScene(scene, whole_);
+        else return scene;
+    }
+    template <class Scene>
+    Scene* wholeOf(Scene&)
+    {
+        if constexpr (std::is_same_v<Scene, SolidScene<Model>>) return whole_ ? &*whole_ : nullptr;
+        else return nullptr;
     }
 
     void postProcess()
     {
-        if (dryRun_) return;
+        if (dryRun_ || !writes_) return;  // -parallel: rank 0 sums up
         const auto& final = sampler_->at(lastStep_);
         worst(final.bodies);
         std::vector<std::pair<std::string, double>> figures{
@@ -370,6 +406,10 @@ private:
     bool totalLagrangian_ = false;
     std::optional<solid::TotalLagrangianScene<typename Model::Kernel>> tl_;
     TimeStepLimits limits_;
+    std::optional<parallel::Decomposition> decomposition_;  // -parallel only
+    std::optional<typename SolidScene<Model>::Distribution> distribution_;
+    std::optional<SolidScene<Model>> whole_;  // -parallel, rank 0: what the monitors see
+    bool writes_ = true;                      // this process sums up (rank 0 or serial)
 
     std::optional<BodySamplerOf<Dim>> sampler_;
     long lastStep_ = 0;
