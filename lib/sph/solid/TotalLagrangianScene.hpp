@@ -19,6 +19,7 @@
 #include "sph/functionObjects/SolidEnergyMonitor.hpp"
 #include "sph/io/Checkpoint.hpp"
 #include "sph/neighbour/Domain.hpp"
+#include "sph/parallel/ParticleDistribution.hpp"
 #include "sph/particles/ParticleSet.hpp"
 #include "sph/solid/ElasticMaterial.hpp"
 #include "sph/solid/TotalLagrangianSolid.hpp"
@@ -88,6 +89,12 @@ public:
     const std::vector<int>& body() const { return body_; }
     // The reference neighbour lists stay as built: nothing to re-sort.
     void sortByCell() {}
+    // It runs on one process only (-parallel is refused): the run tail's decomposition hooks are
+    // those of a serial scene.
+    using Distribution = parallel::ParticleDistribution<Dim, 2>;
+    const Distribution* distribution() const { return nullptr; }
+    void migrate() {}
+    void keepOwnParticles() {}
 
     // The Cauchy stress, its deviator (2D: the in-plane part of the 3D deviator) and S:S.
     T stress(std::size_t i) const { return sigma_[i]; }
