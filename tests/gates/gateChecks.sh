@@ -197,6 +197,10 @@ END
     fi
 done
 expect fail "SPHERIC Test 2 on a header alone" "$G" check "$work/noRuns.csv"
+# the interFoam reference's summary (same columns, first column the cell size): H4(0) within it
+S=$V/damBreak3D/reference/openfoam/results/summary_T6.csv
+expect pass "SPHERIC Test 2 interFoam reference $(basename "$S")" "$G" check "$S"
+wrongFigures "$G" "$S" <<< "0.04|H4at0|0.61|interFoam 0.04: H4(0) 0.61 m (1.5 cells off 0.55)"
 
 echo "== 3D sphere collision (intact, rebound, separated, momentum from the monitor and the .vtp, energy balance)"
 G=$V/solidSpheres3D/Allrun R=$V/solidSpheres3D/results/summary.csv
